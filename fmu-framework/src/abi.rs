@@ -1,0 +1,536 @@
+//! The C boundary. Every exported FMI function of an FMU is a one-line call (made by
+//! [`export_fmu!`](crate::export_fmu)) into a generic function here, which:
+//! 1. checks the component pointer, then every array pointer and length;
+//! 2. checks the call against the state machine ([`Call`]);
+//! 3. runs the safe [`Instance`] method inside `catch_unwind`, so no panic crosses `extern "C"`;
+//! 4. answers any failure with fmi2Error and a message through the importer's logger, and puts
+//!    the instance into the error state (from which fmi2Reset and fmi2FreeInstance still work).
+//!
+//! `unsafe` is confined to this module and to the logger call in [`crate::logging`].
+
+use std::any::Any;
+use std::ffi::{c_char, CStr, CString};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+use crate::ffi::*;
+use crate::instance::{CallResult, Instance};
+use crate::logging::{Category, Logger};
+use crate::model::Model;
+use crate::state_machine::Call;
+use crate::variables::check_table;
+
+/// An instance behind an `fmi2Component`. The tag catches a pointer that is not a component of
+/// this FMU (an FMU state passed by mistake, say) before its content is used.
+#[repr(C)]
+struct Component<M: Model> {
+    tag: u64,
+    instance: Instance<M>,
+}
+
+const TAG: u64 = u64::from_le_bytes(*b"FJCOMPNT");
+
+fn panic_text(payload: &(dyn Any + Send)) -> String {
+    if let Some(s) = payload.downcast_ref::<&str>() {
+        (*s).to_string()
+    } else if let Some(s) = payload.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "unknown panic".to_string()
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a pointer returned by `fmi2Instantiate` of this FMU and not yet freed
+/// (the standard's precondition; we check NULL, alignment and the tag).
+unsafe fn component<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Instance<M>> {
+    let p = c.cast::<Component<M>>();
+    if p.is_null() || !p.is_aligned() {
+        return None;
+    }
+    // SAFETY: by the precondition `p` points to a live `Component<M>` that only this call uses
+    // (FMI forbids concurrent calls on one instance).
+    let comp = unsafe { &mut *p };
+    (comp.tag == TAG).then_some(&mut comp.instance)
+}
+
+/// Runs one FMI call on an instance: state check, panic guard, error logging.
+///
+/// # Safety
+/// As [`component`]; `f` may build slices from the caller's pointers with [`slice`]/[`slice_mut`].
+unsafe fn with_status<M: Model>(
+    c: fmi2Component,
+    call: Call,
+    name: &str,
+    f: impl FnOnce(&mut Instance<M>) -> CallResult<fmi2Status>,
+) -> fmi2Status {
+    // SAFETY: forwarded precondition.
+    let Some(instance) = (unsafe { component::<M>(c) }) else { return fmi2Error };
+    if instance.logger.wants(Category::Calls) {
+        instance.log(Category::Calls, name);
+    }
+    let outcome = catch_unwind(AssertUnwindSafe(|| {
+        instance.check_phase(call, name)?;
+        f(instance)
+    }));
+    let message = match outcome {
+        Ok(Ok(status)) => return status,
+        Ok(Err(message)) => message,
+        Err(payload) => format!("{name}: internal error (caught panic: {})", panic_text(payload.as_ref())),
+    };
+    // Logging is itself guarded: a panic here (it should not happen) must not unwind into C.
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        instance.log(Category::Error, &message);
+        if call.errs_instance() {
+            instance.enter_error();
+        }
+    }));
+    fmi2Error
+}
+
+unsafe fn with<M: Model>(
+    c: fmi2Component,
+    call: Call,
+    name: &str,
+    f: impl FnOnce(&mut Instance<M>) -> CallResult,
+) -> fmi2Status {
+    // SAFETY: forwarded precondition.
+    unsafe { with_status(c, call, name, |i| f(i).map(|()| fmi2OK)) }
+}
+
+fn check_array<T>(ptr: *const T, n: usize, what: &str) -> CallResult {
+    if n == 0 {
+        return Ok(());
+    }
+    if ptr.is_null() {
+        return Err(format!("{what} is NULL but its length is {n}"));
+    }
+    if !ptr.is_aligned() {
+        return Err(format!("{what} is not aligned"));
+    }
+    if n > isize::MAX as usize / size_of::<T>().max(1) {
+        return Err(format!("{what}: length {n} is impossible"));
+    }
+    Ok(())
+}
+
+/// # Safety
+/// If `n > 0`, `ptr` must point to `n` readable `T` (the importer's side of the FMI contract);
+/// NULL, misalignment and impossible lengths are caught.
+unsafe fn slice<'a, T>(ptr: *const T, n: usize, what: &str) -> CallResult<&'a [T]> {
+    check_array(ptr, n, what)?;
+    if n == 0 {
+        return Ok(&[]);
+    }
+    // SAFETY: non-NULL, aligned, length in range (checked); readable by the precondition.
+    Ok(unsafe { std::slice::from_raw_parts(ptr, n) })
+}
+
+/// # Safety
+/// As [`slice`], for `n` writable `T` that nothing else references during the call.
+unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize, what: &str) -> CallResult<&'a mut [T]> {
+    check_array(ptr, n, what)?;
+    if n == 0 {
+        return Ok(&mut []);
+    }
+    // SAFETY: non-NULL, aligned, length in range (checked); writable by the precondition.
+    Ok(unsafe { std::slice::from_raw_parts_mut(ptr, n) })
+}
+
+/// # Safety
+/// `ptr` is NULL or points to a readable `T`.
+unsafe fn read<T: Copy>(ptr: *const T, what: &str) -> CallResult<T> {
+    // SAFETY: forwarded precondition; NULL and misalignment are checked by `slice`.
+    Ok(unsafe { slice(ptr, 1, what) }?[0])
+}
+
+/// # Safety
+/// `ptr` is NULL or points to a writable `T`.
+unsafe fn write<T>(ptr: *mut T, value: T, what: &str) -> CallResult {
+    // SAFETY: forwarded precondition; NULL and misalignment are checked by `slice_mut`.
+    unsafe { slice_mut(ptr, 1, what) }?[0] = value;
+    Ok(())
+}
+
+/// # Safety
+/// `s` is NULL or a NUL-terminated string.
+unsafe fn string<'a>(s: fmi2String, what: &str) -> CallResult<&'a CStr> {
+    if s.is_null() {
+        return Err(format!("{what} is NULL"));
+    }
+    // SAFETY: non-NULL, NUL-terminated by the precondition.
+    Ok(unsafe { CStr::from_ptr(s) })
+}
+
+// ---- functions without an instance ------------------------------------------------------
+
+pub fn types_platform() -> *const c_char {
+    TYPES_PLATFORM.as_ptr().cast()
+}
+
+pub fn version() -> *const c_char {
+    VERSION.as_ptr().cast()
+}
+
+/// The model description as a NUL-terminated string (exported for the packaging tool).
+pub fn model_description_ptr(cache: &'static std::sync::OnceLock<CString>, xml: impl FnOnce() -> String) -> *const c_char {
+    catch_unwind(AssertUnwindSafe(|| {
+        cache.get_or_init(|| CString::new(xml()).unwrap_or_default()).as_ptr()
+    }))
+    .unwrap_or(std::ptr::null())
+}
+
+/// # Safety
+/// Arguments as fmi2Instantiate of the standard: each pointer NULL or valid.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn instantiate<M: Model>(
+    guid: &'static str,
+    instance_name: fmi2String,
+    fmu_type: fmi2Type,
+    fmu_guid: fmi2String,
+    _resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    let made = catch_unwind(AssertUnwindSafe(|| {
+        // Without the callback structure there is no way to report anything.
+        // SAFETY: NULL/alignment checked by `read`; readable by the precondition.
+        let Ok(callbacks) = (unsafe { read(functions, "functions") }) else { return std::ptr::null_mut() };
+        // SAFETY: NULL checked; NUL-terminated by the precondition.
+        let name = unsafe { string(instance_name, "instanceName") };
+        let copied_name = name.as_ref().map(|n| CStr::to_owned(n)).unwrap_or_else(|_| c"(null)".to_owned());
+        let logger = Logger::new(callbacks.logger, callbacks.componentEnvironment, copied_name, logging_on != fmi2False);
+        let refuse = |message: String| {
+            logger.log(Category::Error, &format!("fmi2Instantiate: {message}"));
+            std::ptr::null_mut()
+        };
+        if let Err(e) = name {
+            return refuse(e);
+        }
+        if name.as_ref().is_ok_and(|n| n.is_empty()) {
+            return refuse("instanceName is empty".into());
+        }
+        if fmu_type != fmi2CoSimulation {
+            return refuse(format!("{} is a Co-Simulation FMU; fmuType {fmu_type} is not supported", M::NAME));
+        }
+        // SAFETY: NULL checked; NUL-terminated by the precondition.
+        match unsafe { string(fmu_guid, "fmuGUID") } {
+            Err(e) => return refuse(e),
+            Ok(g) if g.to_bytes() != guid.as_bytes() => {
+                return refuse(format!(
+                    "fmuGUID {} does not match this binary's GUID {guid} (modelDescription.xml and binary differ)",
+                    g.to_string_lossy()
+                ))
+            }
+            Ok(_) => {}
+        }
+        if let Err(e) = check_table(M::variables()) {
+            return refuse(format!("the variable table is malformed: {e}"));
+        }
+        let component = Box::new(Component::<M> { tag: TAG, instance: Instance::new(logger, guid) });
+        if component.instance.logger.wants(Category::Calls) {
+            component.instance.log(Category::Calls, "fmi2Instantiate");
+        }
+        Box::into_raw(component).cast()
+    }));
+    made.unwrap_or(std::ptr::null_mut())
+}
+
+/// # Safety
+/// `c` is NULL or a live component of this FMU; it must not be used afterwards.
+pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
+    // SAFETY: forwarded precondition.
+    let Some(instance) = (unsafe { component::<M>(c) }) else { return };
+    if instance.logger.wants(Category::Calls) {
+        instance.log(Category::Calls, "fmi2FreeInstance");
+    }
+    let p = c.cast::<Component<M>>();
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: `p` came from Box::into_raw in `instantiate` (tag checked) and is not used
+        // after this by the precondition. The tag is cleared first, to catch a double free
+        // while the allocator has not yet reused the memory.
+        unsafe {
+            (*p).tag = 0;
+            drop(Box::from_raw(p));
+        }
+    }));
+}
+
+// ---- instance functions -----------------------------------------------------------------
+// Each `# Safety` section is the same: `c` is NULL or a live component of this FMU, and every
+// other pointer is NULL or valid for the lengths given, as the FMI 2.0 standard requires.
+
+/// # Safety
+/// See the note above.
+pub unsafe fn set_debug_logging<M: Model>(
+    c: fmi2Component,
+    logging_on: fmi2Boolean,
+    n: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    unsafe {
+        with::<M>(c, Call::SetDebugLogging, "fmi2SetDebugLogging", |inst| {
+            let names = slice(categories, n, "categories")?;
+            let names: Vec<&CStr> = names.iter().map(|&s| string(s, "a category name")).collect::<CallResult<_>>()?;
+            inst.set_debug_logging(logging_on != fmi2False, &names)
+        })
+    }
+}
+
+/// # Safety
+/// See the note above.
+pub unsafe fn setup_experiment<M: Model>(
+    c: fmi2Component,
+    tolerance_defined: fmi2Boolean,
+    tolerance: fmi2Real,
+    start_time: fmi2Real,
+    stop_time_defined: fmi2Boolean,
+    stop_time: fmi2Real,
+) -> fmi2Status {
+    unsafe {
+        with::<M>(c, Call::SetupExperiment, "fmi2SetupExperiment", |inst| {
+            let tol = (tolerance_defined != fmi2False).then_some(tolerance);
+            let stop = (stop_time_defined != fmi2False).then_some(stop_time);
+            inst.setup_experiment(tol, start_time, stop)
+        })
+    }
+}
+
+/// # Safety
+/// See the note above.
+pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
+    unsafe { with::<M>(c, Call::EnterInitializationMode, "fmi2EnterInitializationMode", Instance::enter_initialization_mode) }
+}
+
+/// # Safety
+/// See the note above.
+pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
+    unsafe { with::<M>(c, Call::ExitInitializationMode, "fmi2ExitInitializationMode", Instance::exit_initialization_mode) }
+}
+
+/// # Safety
+/// See the note above.
+pub unsafe fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
+    unsafe { with::<M>(c, Call::Terminate, "fmi2Terminate", Instance::terminate) }
+}
+
+/// # Safety
+/// See the note above.
+pub unsafe fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
+    unsafe { with::<M>(c, Call::Reset, "fmi2Reset", Instance::reset) }
+}
+
+/// # Safety
+/// See the note above.
+pub unsafe fn get_real<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut fmi2Real) -> fmi2Status {
+    unsafe { with::<M>(c, Call::Get, "fmi2GetReal", |inst| inst.get_real(slice(vr, n, "vr")?, slice_mut(value, n, "value")?)) }
+}
+
+/// # Safety
+/// See the note above.
+pub unsafe fn get_integer<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    unsafe {
+        with::<M>(c, Call::Get, "fmi2GetInteger", |inst| inst.get_integer(slice(vr, n, "vr")?, slice_mut(value, n, "value")?))
+    }
+}
+
+/// # Safety
+/// See the note above.
+pub unsafe fn set_real<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const fmi2Real) -> fmi2Status {
+    unsafe { with::<M>(c, Call::SetReal, "fmi2SetReal", |inst| inst.set_real(slice(vr, n, "vr")?, slice(value, n, "value")?)) }
+}
+
+/// # Safety
+/// See the note above.
+pub unsafe fn set_integer<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
+    unsafe {
+        with::<M>(c, Call::SetInteger, "fmi2SetInteger", |inst| inst.set_integer(slice(vr, n, "vr")?, slice(value, n, "value")?))
+    }
+}
+
+/// Boolean and String access: our models have no such variables, so any value reference is
+/// unknown (an empty request is fine).
+///
+/// # Safety
+/// See the note above.
+pub unsafe fn no_variables_of_type<M: Model, T>(
+    c: fmi2Component,
+    call: Call,
+    name: &'static str,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *const T,
+) -> fmi2Status {
+    unsafe {
+        with::<M>(c, call, name, |_| {
+            let vrs = slice(vr, n, "vr")?;
+            slice(value, n, "value")?;
+            match vrs.first() {
+                None => Ok(()),
+                Some(vr) => Err(format!("{name}: unknown value reference {vr} (this FMU has no variables of that type)")),
+            }
+        })
+    }
+}
+
+/// # Safety
+/// See the note above.
+pub unsafe fn do_step<M: Model>(
+    c: fmi2Component,
+    current_communication_point: fmi2Real,
+    communication_step_size: fmi2Real,
+    _no_set_fmu_state_prior_to_current_point: fmi2Boolean,
+) -> fmi2Status {
+    unsafe {
+        with::<M>(c, Call::DoStep, "fmi2DoStep", |inst| {
+            if inst.logger.wants(Category::Calls) {
+                inst.log(Category::Calls, &format!("fmi2DoStep(t = {current_communication_point}, h = {communication_step_size})"));
+            }
+            inst.do_step(current_communication_point, communication_step_size)
+        })
+    }
+}
+
+/// # Safety
+/// See the note above.
+pub unsafe fn cancel_step<M: Model>(c: fmi2Component) -> fmi2Status {
+    unsafe { with::<M>(c, Call::CancelStep, "fmi2CancelStep", |_| Ok(())) }
+}
+
+/// A capability this FMU does not declare: always fmi2Error with the reason.
+///
+/// # Safety
+/// See the note above.
+pub unsafe fn not_provided<M: Model>(c: fmi2Component, call: Call, name: &'static str, reason: &'static str) -> fmi2Status {
+    unsafe { with::<M>(c, call, name, |_| Err(format!("{name}: not provided ({reason})"))) }
+}
+
+#[allow(non_upper_case_globals)] // the standard's names
+fn kind_name(kind: fmi2StatusKind) -> CallResult<&'static str> {
+    match kind {
+        fmi2DoStepStatus => Ok("fmi2DoStepStatus"),
+        fmi2PendingStatus => Ok("fmi2PendingStatus"),
+        fmi2LastSuccessfulTime => Ok("fmi2LastSuccessfulTime"),
+        fmi2Terminated => Ok("fmi2Terminated"),
+        other => Err(format!("{other} is not an fmi2StatusKind")),
+    }
+}
+
+/// The fmi2Get*Status family. Steps are synchronous, so only fmi2LastSuccessfulTime (Real) and
+/// fmi2Terminated (Boolean; this FMU never asks to terminate) have values; other kinds answer
+/// fmi2Discard, as the standard says for a status that is not available.
+///
+/// # Safety
+/// See the note above; `value` points to a writable `T`.
+pub unsafe fn get_status<M: Model, T>(
+    c: fmi2Component,
+    name: &'static str,
+    kind: fmi2StatusKind,
+    value: *mut T,
+    answer: impl FnOnce(fmi2StatusKind, &Instance<M>) -> Option<T>,
+) -> fmi2Status {
+    unsafe {
+        with_status::<M>(c, Call::GetStatus, name, |inst| {
+            let kind_text = kind_name(kind).map_err(|e| format!("{name}: {e}"))?;
+            match answer(kind, inst) {
+                Some(v) => write(value, v, "value").map(|()| fmi2OK),
+                None => {
+                    inst.log(Category::Warning, &format!("{name}: {kind_text} is not available from this FMU"));
+                    Ok(fmi2Discard)
+                }
+            }
+        })
+    }
+}
+
+/// # Safety
+/// See the note above; `state` points to an `fmi2FMUstate`.
+pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    unsafe {
+        with::<M>(c, Call::FmuState, "fmi2GetFMUstate", |inst| {
+            let existing = read(state, "FMUstate")?;
+            let address = inst.get_fmu_state(existing as usize)?;
+            write(state, address as fmi2FMUstate, "FMUstate")
+        })
+    }
+}
+
+/// # Safety
+/// See the note above. The state is looked up by address, never dereferenced.
+pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    unsafe { with::<M>(c, Call::FmuState, "fmi2SetFMUstate", |inst| inst.set_fmu_state(state as usize)) }
+}
+
+/// # Safety
+/// See the note above; `state` points to an `fmi2FMUstate`, set to NULL on success.
+pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    unsafe {
+        with::<M>(c, Call::FmuState, "fmi2FreeFMUstate", |inst| {
+            if state.is_null() {
+                return Ok(());
+            }
+            inst.free_fmu_state(read(state, "FMUstate")? as usize)?;
+            write(state, std::ptr::null_mut(), "FMUstate")
+        })
+    }
+}
+
+/// # Safety
+/// See the note above.
+pub unsafe fn serialized_fmu_state_size<M: Model>(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+    unsafe {
+        with::<M>(c, Call::FmuState, "fmi2SerializedFMUstateSize", |inst| {
+            let bytes = inst.serialize_fmu_state(state as usize)?;
+            write(size, bytes.len(), "size")
+        })
+    }
+}
+
+/// # Safety
+/// See the note above; `buffer` holds `size` writable bytes.
+pub unsafe fn serialize_fmu_state<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    buffer: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    unsafe {
+        with::<M>(c, Call::FmuState, "fmi2SerializeFMUstate", |inst| {
+            let bytes = inst.serialize_fmu_state(state as usize)?;
+            if size < bytes.len() {
+                return Err(format!("fmi2SerializeFMUstate: buffer of {size} bytes is smaller than the state ({})", bytes.len()));
+            }
+            let out = slice_mut(buffer.cast::<u8>(), bytes.len(), "serializedState")?;
+            out.copy_from_slice(&bytes);
+            Ok(())
+        })
+    }
+}
+
+/// # Safety
+/// See the note above; `bytes` holds `size` readable bytes, `state` points to an `fmi2FMUstate`.
+pub unsafe fn deserialize_fmu_state<M: Model>(
+    c: fmi2Component,
+    bytes: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    unsafe {
+        with::<M>(c, Call::FmuState, "fmi2DeSerializeFMUstate", |inst| {
+            let data = slice(bytes.cast::<u8>(), size, "serializedState")?;
+            let existing = read(state, "FMUstate")?;
+            let address = inst.deserialize_fmu_state(data, existing as usize)?;
+            write(state, address as fmi2FMUstate, "FMUstate")
+        })
+    }
+}

@@ -1,0 +1,386 @@
+//! One FMU instance: the state machine, variable access, steps and FMU states, in safe Rust.
+//! The C ABI layer (`abi`) turns raw arguments into slices and calls these methods.
+
+use std::ffi::CStr;
+
+use crate::logging::{Category, Logger};
+use crate::model::{Experiment, Model, ModelError};
+use crate::state_blob;
+use crate::state_machine::{Call, Phase};
+use crate::variables::{Access, Causality, Variability, Variable};
+
+/// An error of one FMI call: logged, answered with fmi2Error.
+pub type CallResult<T = ()> = Result<T, String>;
+
+/// Everything an FMU state holds: enough to continue bit-identically.
+#[derive(Clone)]
+pub struct Core<M> {
+    pub phase: Phase,
+    pub time: f64,
+    pub experiment: Experiment,
+    pub model: M,
+    /// Inputs or parameters changed since the outputs were last computed.
+    pub outputs_stale: bool,
+    /// A tunable parameter changed since the parameters were last validated.
+    pub parameters_changed: bool,
+}
+
+impl<M: Model> Core<M> {
+    /// A model with the table's start values, as after fmi2Instantiate or fmi2Reset.
+    pub fn fresh() -> Self {
+        let mut model = M::default();
+        for v in M::variables() {
+            match &v.access {
+                Access::Real { value, start, .. } => *value(&mut model) = *start,
+                Access::Enumeration { value, start, .. } => *value(&mut model) = *start,
+            }
+        }
+        Core {
+            phase: Phase::Instantiated,
+            time: 0.0,
+            experiment: Experiment { start_time: 0.0, tolerance: None },
+            model,
+            outputs_stale: true,
+            parameters_changed: false,
+        }
+    }
+}
+
+/// An FMU state handed to the importer as an opaque pointer (the address of the box).
+pub type Snapshot<M> = Core<M>;
+
+pub struct Instance<M: Model> {
+    pub logger: Logger,
+    pub guid: &'static str,
+    core: Core<M>,
+    /// FMU states created by this instance; a pointer the importer passes back is looked up
+    /// here by address and never dereferenced, so freed or foreign states are rejected safely.
+    snapshots: Vec<Box<Snapshot<M>>>,
+    /// Table index by value reference, for Real and for Integer (enumeration) variables.
+    real_index: Vec<Option<u16>>,
+    integer_index: Vec<Option<u16>>,
+}
+
+fn build_index<M>(table: &[Variable<M>], real: bool) -> Vec<Option<u16>> {
+    let rows: Vec<(usize, &Variable<M>)> = table.iter().enumerate().filter(|(_, v)| v.is_real() == real).collect();
+    let len = rows.iter().map(|(_, v)| v.vr as usize + 1).max().unwrap_or(0);
+    let mut index = vec![None; len];
+    for (i, v) in rows {
+        index[v.vr as usize] = Some(i as u16);
+    }
+    index
+}
+
+impl<M: Model> Instance<M> {
+    pub fn new(logger: Logger, guid: &'static str) -> Self {
+        let table = M::variables();
+        Instance {
+            logger,
+            guid,
+            core: Core::fresh(),
+            snapshots: Vec::new(),
+            real_index: build_index(table, true),
+            integer_index: build_index(table, false),
+        }
+    }
+
+    pub fn phase(&self) -> Phase {
+        self.core.phase
+    }
+
+    /// Checks that `call` is legal now.
+    pub fn check_phase(&self, call: Call, name: &str) -> CallResult {
+        if call.allows(self.core.phase) {
+            Ok(())
+        } else {
+            Err(format!("{name}: not allowed in state {:?} (illegal call sequence)", self.core.phase))
+        }
+    }
+
+    /// Puts the instance in the error state (after any call answered with fmi2Error).
+    pub fn enter_error(&mut self) {
+        self.core.phase = Phase::Error;
+    }
+
+    pub fn log(&self, category: Category, message: &str) {
+        self.logger.log(category, message);
+    }
+
+    pub fn model(&self) -> &M {
+        &self.core.model
+    }
+
+    pub fn time(&self) -> f64 {
+        self.core.time
+    }
+
+    // ---- life cycle ----------------------------------------------------------------------
+
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[&CStr]) -> CallResult {
+        self.logger.set_debug_logging(on, categories)
+    }
+
+    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> CallResult {
+        if let Some(tol) = tolerance {
+            if !(tol.is_finite() && tol > 0.0 && tol < 1.0) {
+                return Err(format!("fmi2SetupExperiment: tolerance {tol} must be in (0, 1)"));
+            }
+        }
+        if !start.is_finite() {
+            return Err(format!("fmi2SetupExperiment: startTime {start} is not finite"));
+        }
+        if let Some(stop) = stop {
+            if !(stop.is_finite() && stop >= start) {
+                return Err(format!("fmi2SetupExperiment: stopTime {stop} must be finite and >= startTime {start}"));
+            }
+        }
+        self.core.experiment = Experiment { start_time: start, tolerance };
+        self.core.time = start;
+        Ok(())
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> CallResult {
+        self.core.phase = Phase::InitializationMode;
+        self.core.time = self.core.experiment.start_time;
+        self.core.outputs_stale = true;
+        Ok(())
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> CallResult {
+        let core = &mut self.core;
+        core.model.validate().map_err(|e| format!("fmi2ExitInitializationMode: {}", e.0))?;
+        core.model.initialize(&core.experiment).map_err(|e| format!("fmi2ExitInitializationMode: {}", e.0))?;
+        core.model.update_outputs();
+        core.outputs_stale = false;
+        core.parameters_changed = false;
+        core.phase = Phase::StepComplete;
+        Ok(())
+    }
+
+    pub fn terminate(&mut self) -> CallResult {
+        self.core.phase = Phase::Terminated;
+        Ok(())
+    }
+
+    /// fmi2Reset: back to the state after fmi2Instantiate. Logging settings and FMU states
+    /// survive (they belong to the importer's session, not to the simulation).
+    pub fn reset(&mut self) -> CallResult {
+        self.core = Core::fresh();
+        Ok(())
+    }
+
+    // ---- variables -----------------------------------------------------------------------
+
+    fn row(&self, vr: u32, real: bool, function: &str) -> CallResult<&'static Variable<M>> {
+        let index = if real { &self.real_index } else { &self.integer_index };
+        match index.get(vr as usize).copied().flatten() {
+            Some(i) => Ok(&M::variables()[i as usize]),
+            None => {
+                let kind = if real { "Real" } else { "Integer" };
+                Err(format!("{function}: unknown value reference {vr} (no {kind} variable has it)"))
+            }
+        }
+    }
+
+    /// Brings outputs up to date before they are read.
+    fn refresh(&mut self) {
+        let core = &mut self.core;
+        if !core.outputs_stale {
+            return;
+        }
+        if core.phase == Phase::InitializationMode {
+            // Outputs are "calculated" from parameters and inputs during initialization; if the
+            // parameters do not (yet) make a valid model, the last outputs are kept.
+            if core.model.validate().is_ok() && core.model.initialize(&core.experiment).is_ok() {
+                core.model.update_outputs();
+            }
+        } else {
+            core.model.update_outputs();
+        }
+        core.outputs_stale = false;
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> CallResult {
+        let rows: Vec<_> = vrs.iter().map(|&vr| self.row(vr, true, "fmi2GetReal")).collect::<CallResult<_>>()?;
+        self.refresh();
+        for (row, slot) in rows.iter().zip(out.iter_mut()) {
+            if let Access::Real { value, .. } = row.access {
+                *slot = *value(&mut self.core.model);
+            }
+        }
+        Ok(())
+    }
+
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> CallResult {
+        let rows: Vec<_> = vrs.iter().map(|&vr| self.row(vr, false, "fmi2GetInteger")).collect::<CallResult<_>>()?;
+        self.refresh();
+        for (row, slot) in rows.iter().zip(out.iter_mut()) {
+            if let Access::Enumeration { value, .. } = row.access {
+                *slot = *value(&mut self.core.model);
+            }
+        }
+        Ok(())
+    }
+
+    /// Whether `v` may be set now, by causality, variability and phase (FMI 2.0 section 4.2.4).
+    fn check_settable(&self, v: &Variable<M>, function: &str) -> CallResult {
+        let running = self.core.phase == Phase::StepComplete;
+        match (v.causality, v.variability) {
+            (Causality::Output, _) => Err(format!("{function}: {} is an output and cannot be set", v.name)),
+            (Causality::Local, _) => Err(format!("{function}: {} is a local variable and cannot be set", v.name)),
+            (Causality::Parameter, Variability::Fixed) if running => Err(format!(
+                "{function}: {} is a fixed parameter and cannot change after initialization",
+                v.name
+            )),
+            _ => Ok(()),
+        }
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> CallResult {
+        // All values are checked before any is written: a rejected call changes nothing.
+        let mut rows = Vec::with_capacity(vrs.len());
+        for (&vr, &x) in vrs.iter().zip(values) {
+            let row = self.row(vr, true, "fmi2SetReal")?;
+            self.check_settable(row, "fmi2SetReal")?;
+            if let Access::Real { range, .. } = &row.access {
+                if let Some(why) = range.violation(x) {
+                    return Err(format!("fmi2SetReal: {} = {why}", row.name));
+                }
+            }
+            rows.push(row);
+        }
+        for (row, &x) in rows.iter().zip(values) {
+            if let Access::Real { value, .. } = row.access {
+                *value(&mut self.core.model) = x;
+            }
+            self.note_change(row);
+        }
+        Ok(())
+    }
+
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
+        let mut rows = Vec::with_capacity(vrs.len());
+        for (&vr, &x) in vrs.iter().zip(values) {
+            let row = self.row(vr, false, "fmi2SetInteger")?;
+            self.check_settable(row, "fmi2SetInteger")?;
+            if let Access::Enumeration { ty, .. } = &row.access {
+                if !ty.contains(x) {
+                    let items: Vec<String> =
+                        ty.items.iter().enumerate().map(|(k, (n, _))| format!("{}={n}", k + 1)).collect();
+                    return Err(format!(
+                        "fmi2SetInteger: {} = {x} is not an item of {} ({})",
+                        row.name,
+                        ty.name,
+                        items.join(", ")
+                    ));
+                }
+            }
+            rows.push(row);
+        }
+        for (row, &x) in rows.iter().zip(values) {
+            if let Access::Enumeration { value, .. } = row.access {
+                *value(&mut self.core.model) = x;
+            }
+            self.note_change(row);
+        }
+        Ok(())
+    }
+
+    fn note_change(&mut self, row: &Variable<M>) {
+        self.core.outputs_stale = true;
+        if row.causality == Causality::Parameter && self.core.phase == Phase::StepComplete {
+            self.core.parameters_changed = true;
+        }
+    }
+
+    // ---- stepping ------------------------------------------------------------------------
+
+    pub fn do_step(&mut self, t: f64, h: f64) -> CallResult {
+        let core = &mut self.core;
+        if !(h.is_finite() && h > 0.0) {
+            return Err(format!("fmi2DoStep: communicationStepSize {h} must be finite and > 0"));
+        }
+        let slack = 1e-9 * core.time.abs().max(1.0);
+        if !t.is_finite() || (t - core.time).abs() > slack {
+            return Err(format!(
+                "fmi2DoStep: currentCommunicationPoint {t} does not match the FMU's time {}",
+                core.time
+            ));
+        }
+        if core.parameters_changed {
+            core.model.validate().map_err(|e| format!("fmi2DoStep: {}", e.0))?;
+            core.parameters_changed = false;
+        }
+        core.model.do_step(t, h).map_err(|ModelError(e)| format!("fmi2DoStep at t = {t}, h = {h}: {e}"))?;
+        core.time = t + h;
+        core.outputs_stale = true;
+        Ok(())
+    }
+
+    // ---- FMU states ----------------------------------------------------------------------
+
+    fn snapshot_position(&self, address: usize) -> Option<usize> {
+        self.snapshots.iter().position(|s| std::ptr::from_ref::<Snapshot<M>>(s) as usize == address)
+    }
+
+    fn snapshot(&self, address: usize, function: &str) -> CallResult<&Snapshot<M>> {
+        match self.snapshot_position(address) {
+            Some(i) => Ok(&self.snapshots[i]),
+            None => Err(format!("{function}: {address:#x} is not a live FMU state of this instance")),
+        }
+    }
+
+    /// fmi2GetFMUstate: `existing` 0 means a new state; else it must be one of ours, reused.
+    pub fn get_fmu_state(&mut self, existing: usize) -> CallResult<usize> {
+        let copy = self.core.clone();
+        if existing != 0 {
+            let i = self
+                .snapshot_position(existing)
+                .ok_or_else(|| format!("fmi2GetFMUstate: {existing:#x} is not a live FMU state of this instance"))?;
+            *self.snapshots[i] = copy;
+            return Ok(existing);
+        }
+        Ok(self.store_snapshot(copy))
+    }
+
+    fn store_snapshot(&mut self, snapshot: Snapshot<M>) -> usize {
+        let boxed = Box::new(snapshot);
+        let address = std::ptr::from_ref::<Snapshot<M>>(&boxed) as usize;
+        self.snapshots.push(boxed);
+        address
+    }
+
+    pub fn set_fmu_state(&mut self, address: usize) -> CallResult {
+        self.core = self.snapshot(address, "fmi2SetFMUstate")?.clone();
+        Ok(())
+    }
+
+    pub fn free_fmu_state(&mut self, address: usize) -> CallResult {
+        if address == 0 {
+            return Ok(());
+        }
+        let i = self
+            .snapshot_position(address)
+            .ok_or_else(|| format!("fmi2FreeFMUstate: {address:#x} is not a live FMU state of this instance"))?;
+        self.snapshots.swap_remove(i);
+        Ok(())
+    }
+
+    pub fn serialize_fmu_state(&self, address: usize) -> CallResult<Vec<u8>> {
+        let snapshot = self.snapshot(address, "fmi2SerializeFMUstate")?;
+        Ok(state_blob::encode(snapshot, self.guid))
+    }
+
+    /// fmi2DeSerializeFMUstate: `existing`, if one of ours, is overwritten; otherwise a new
+    /// state is made (the standard makes the input value of *FMUstate meaningless).
+    pub fn deserialize_fmu_state(&mut self, bytes: &[u8], existing: usize) -> CallResult<usize> {
+        let snapshot = state_blob::decode::<M>(bytes, self.guid).map_err(|e| format!("fmi2DeSerializeFMUstate: {e}"))?;
+        match self.snapshot_position(existing) {
+            Some(i) if existing != 0 => {
+                *self.snapshots[i] = snapshot;
+                Ok(existing)
+            }
+            _ => Ok(self.store_snapshot(snapshot)),
+        }
+    }
+}

@@ -1,0 +1,368 @@
+//! A framework for FMI 2.0 Co-Simulation FMUs in Rust.
+//!
+//! A model crate implements [`Model`] (plain Rust physics or control law plus its variable
+//! table) and calls [`export_fmu!`] once; the framework provides everything else: the C ABI
+//! with its checks, the state machine, logging, FMU states and the model description.
+
+pub mod abi;
+pub mod ffi;
+pub mod instance;
+pub mod logging;
+pub mod model;
+pub mod ode;
+pub mod state_blob;
+pub mod state_machine;
+pub mod variables;
+pub mod xml;
+
+pub use model::{DefaultExperiment, Experiment, Model, ModelError};
+pub use variables::{decl, quantities, units, Access, Causality, EnumType, Range, Variability, Variable};
+
+/// Exports the FMI 2.0 Co-Simulation API (every common and Co-Simulation function of
+/// `fmi2Functions.h`, under its standard name) for one model type, plus
+/// `fmu_framework_model_description`, which returns the model description this binary was
+/// built with (the packaging tool writes it into the `.fmu`).
+#[macro_export]
+macro_rules! export_fmu {
+    ($model:ty) => {
+        const _: () = {
+            use ::std::ffi::c_char;
+            use $crate::abi;
+            use $crate::ffi::*;
+            use $crate::state_machine::Call;
+
+            type M = $model;
+
+            fn guid() -> &'static str {
+                static GUID: ::std::sync::OnceLock<String> = ::std::sync::OnceLock::new();
+                GUID.get_or_init($crate::xml::guid::<M>)
+            }
+
+            #[no_mangle]
+            pub extern "C" fn fmu_framework_model_description() -> *const c_char {
+                static XML: ::std::sync::OnceLock<::std::ffi::CString> = ::std::sync::OnceLock::new();
+                abi::model_description_ptr(&XML, $crate::xml::model_description::<M>)
+            }
+
+            #[no_mangle]
+            pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+                abi::types_platform()
+            }
+
+            #[no_mangle]
+            pub extern "C" fn fmi2GetVersion() -> *const c_char {
+                abi::version()
+            }
+
+            // SAFETY (all functions below): thin forwards; the preconditions are the standard's,
+            // and `abi` checks what can be checked (see its module documentation).
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetDebugLogging(
+                c: fmi2Component,
+                on: fmi2Boolean,
+                n: usize,
+                categories: *const fmi2String,
+            ) -> fmi2Status {
+                unsafe { abi::set_debug_logging::<M>(c, on, n, categories) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2Instantiate(
+                name: fmi2String,
+                ty: fmi2Type,
+                guid_: fmi2String,
+                resources: fmi2String,
+                functions: *const fmi2CallbackFunctions,
+                visible: fmi2Boolean,
+                logging_on: fmi2Boolean,
+            ) -> fmi2Component {
+                unsafe { abi::instantiate::<M>(guid(), name, ty, guid_, resources, functions, visible, logging_on) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+                unsafe { abi::free_instance::<M>(c) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetupExperiment(
+                c: fmi2Component,
+                tolerance_defined: fmi2Boolean,
+                tolerance: fmi2Real,
+                start_time: fmi2Real,
+                stop_time_defined: fmi2Boolean,
+                stop_time: fmi2Real,
+            ) -> fmi2Status {
+                unsafe { abi::setup_experiment::<M>(c, tolerance_defined, tolerance, start_time, stop_time_defined, stop_time) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+                unsafe { abi::enter_initialization_mode::<M>(c) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+                unsafe { abi::exit_initialization_mode::<M>(c) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+                unsafe { abi::terminate::<M>(c) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+                unsafe { abi::reset::<M>(c) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetReal(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                value: *mut fmi2Real,
+            ) -> fmi2Status {
+                unsafe { abi::get_real::<M>(c, vr, n, value) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetInteger(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                value: *mut fmi2Integer,
+            ) -> fmi2Status {
+                unsafe { abi::get_integer::<M>(c, vr, n, value) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetBoolean(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                value: *mut fmi2Boolean,
+            ) -> fmi2Status {
+                unsafe { abi::no_variables_of_type::<M, _>(c, Call::Get, "fmi2GetBoolean", vr, n, value.cast_const()) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetString(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                value: *mut fmi2String,
+            ) -> fmi2Status {
+                unsafe { abi::no_variables_of_type::<M, _>(c, Call::Get, "fmi2GetString", vr, n, value.cast_const()) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetReal(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                value: *const fmi2Real,
+            ) -> fmi2Status {
+                unsafe { abi::set_real::<M>(c, vr, n, value) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetInteger(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                value: *const fmi2Integer,
+            ) -> fmi2Status {
+                unsafe { abi::set_integer::<M>(c, vr, n, value) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetBoolean(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                value: *const fmi2Boolean,
+            ) -> fmi2Status {
+                unsafe { abi::no_variables_of_type::<M, _>(c, Call::SetBoolean, "fmi2SetBoolean", vr, n, value) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetString(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                value: *const fmi2String,
+            ) -> fmi2Status {
+                unsafe { abi::no_variables_of_type::<M, _>(c, Call::SetString, "fmi2SetString", vr, n, value) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+                unsafe { abi::get_fmu_state::<M>(c, state) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+                unsafe { abi::set_fmu_state::<M>(c, state) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+                unsafe { abi::free_fmu_state::<M>(c, state) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+                c: fmi2Component,
+                state: fmi2FMUstate,
+                size: *mut usize,
+            ) -> fmi2Status {
+                unsafe { abi::serialized_fmu_state_size::<M>(c, state, size) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SerializeFMUstate(
+                c: fmi2Component,
+                state: fmi2FMUstate,
+                buffer: *mut fmi2Byte,
+                size: usize,
+            ) -> fmi2Status {
+                unsafe { abi::serialize_fmu_state::<M>(c, state, buffer, size) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+                c: fmi2Component,
+                bytes: *const fmi2Byte,
+                size: usize,
+                state: *mut fmi2FMUstate,
+            ) -> fmi2Status {
+                unsafe { abi::deserialize_fmu_state::<M>(c, bytes, size, state) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+                c: fmi2Component,
+                _unknowns: *const fmi2ValueReference,
+                _n_unknowns: usize,
+                _knowns: *const fmi2ValueReference,
+                _n_knowns: usize,
+                _dv_known: *const fmi2Real,
+                _dv_unknown: *mut fmi2Real,
+            ) -> fmi2Status {
+                unsafe {
+                    abi::not_provided::<M>(
+                        c,
+                        Call::GetDirectionalDerivative,
+                        "fmi2GetDirectionalDerivative",
+                        "providesDirectionalDerivative=\"false\"",
+                    )
+                }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+                c: fmi2Component,
+                _vr: *const fmi2ValueReference,
+                _n: usize,
+                _order: *const fmi2Integer,
+                _value: *const fmi2Real,
+            ) -> fmi2Status {
+                unsafe {
+                    abi::not_provided::<M>(
+                        c,
+                        Call::SetRealInputDerivatives,
+                        "fmi2SetRealInputDerivatives",
+                        "canInterpolateInputs=\"false\"",
+                    )
+                }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+                c: fmi2Component,
+                _vr: *const fmi2ValueReference,
+                _n: usize,
+                _order: *const fmi2Integer,
+                _value: *mut fmi2Real,
+            ) -> fmi2Status {
+                unsafe {
+                    abi::not_provided::<M>(
+                        c,
+                        Call::GetRealOutputDerivatives,
+                        "fmi2GetRealOutputDerivatives",
+                        "maxOutputDerivativeOrder=\"0\"",
+                    )
+                }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2DoStep(
+                c: fmi2Component,
+                t: fmi2Real,
+                h: fmi2Real,
+                no_set_prior: fmi2Boolean,
+            ) -> fmi2Status {
+                unsafe { abi::do_step::<M>(c, t, h, no_set_prior) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+                unsafe { abi::cancel_step::<M>(c) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetStatus(
+                c: fmi2Component,
+                kind: fmi2StatusKind,
+                value: *mut fmi2Status,
+            ) -> fmi2Status {
+                unsafe { abi::get_status::<M, fmi2Status>(c, "fmi2GetStatus", kind, value, |_, _| None) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetRealStatus(
+                c: fmi2Component,
+                kind: fmi2StatusKind,
+                value: *mut fmi2Real,
+            ) -> fmi2Status {
+                unsafe {
+                    abi::get_status::<M, fmi2Real>(c, "fmi2GetRealStatus", kind, value, |k, inst| {
+                        (k == fmi2LastSuccessfulTime).then(|| inst.time())
+                    })
+                }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetIntegerStatus(
+                c: fmi2Component,
+                kind: fmi2StatusKind,
+                value: *mut fmi2Integer,
+            ) -> fmi2Status {
+                unsafe { abi::get_status::<M, fmi2Integer>(c, "fmi2GetIntegerStatus", kind, value, |_, _| None) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetBooleanStatus(
+                c: fmi2Component,
+                kind: fmi2StatusKind,
+                value: *mut fmi2Boolean,
+            ) -> fmi2Status {
+                unsafe {
+                    abi::get_status::<M, fmi2Boolean>(c, "fmi2GetBooleanStatus", kind, value, |k, _| {
+                        (k == fmi2Terminated).then_some(fmi2False)
+                    })
+                }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetStringStatus(
+                c: fmi2Component,
+                kind: fmi2StatusKind,
+                value: *mut fmi2String,
+            ) -> fmi2Status {
+                unsafe { abi::get_status::<M, fmi2String>(c, "fmi2GetStringStatus", kind, value, |_, _| None) }
+            }
+        };
+    };
+}

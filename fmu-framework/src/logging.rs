@@ -1,0 +1,121 @@
+//! Messages to the importer's logger callback.
+
+use std::ffi::{c_char, CStr, CString};
+
+use crate::ffi::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Error, fmi2OK, fmi2Status, fmi2Warning};
+
+/// The log categories an FMU built on this framework declares (`LogCategories`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Category {
+    Error = 0,
+    Warning = 1,
+    Calls = 2,
+}
+
+impl Category {
+    pub const ALL: [Category; 3] = [Category::Error, Category::Warning, Category::Calls];
+
+    pub fn name(self) -> &'static CStr {
+        match self {
+            Category::Error => c"logStatusError",
+            Category::Warning => c"logStatusWarning",
+            Category::Calls => c"logCalls",
+        }
+    }
+
+    pub fn description(self) -> &'static str {
+        match self {
+            Category::Error => "Errors: misuse of the FMI API, invalid values, failed steps (always logged)",
+            Category::Warning => "Warnings",
+            Category::Calls => "Every FMI function call with its scalar arguments",
+        }
+    }
+
+    fn status(self) -> fmi2Status {
+        match self {
+            Category::Error => fmi2Error,
+            Category::Warning => fmi2Warning,
+            Category::Calls => fmi2OK,
+        }
+    }
+
+    fn bit(self) -> u32 {
+        1 << (self as u32)
+    }
+}
+
+/// The importer's logger, with the instance name copied at fmi2Instantiate.
+pub struct Logger {
+    callback: fmi2CallbackLogger,
+    environment: fmi2ComponentEnvironment,
+    instance_name: CString,
+    logging_on: bool,
+    enabled: u32,
+}
+
+impl Logger {
+    pub fn new(
+        callback: fmi2CallbackLogger,
+        environment: fmi2ComponentEnvironment,
+        instance_name: CString,
+        logging_on: bool,
+    ) -> Self {
+        let all = Category::ALL.iter().fold(0, |m, c| m | c.bit());
+        Logger { callback, environment, instance_name, logging_on, enabled: all }
+    }
+
+    pub fn instance_name(&self) -> &str {
+        self.instance_name.to_str().unwrap_or("?")
+    }
+
+    /// fmi2SetDebugLogging: with no categories, all of them; unknown names are rejected before
+    /// anything changes.
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[&CStr]) -> Result<(), String> {
+        let mut mask = 0;
+        for name in categories {
+            match Category::ALL.iter().find(|c| c.name() == *name) {
+                Some(c) => mask |= c.bit(),
+                None => {
+                    return Err(format!(
+                        "fmi2SetDebugLogging: unknown log category \"{}\"; declared: {}",
+                        name.to_string_lossy(),
+                        Category::ALL.map(|c| c.name().to_string_lossy().into_owned()).join(", ")
+                    ))
+                }
+            }
+        }
+        if categories.is_empty() {
+            self.logging_on = on;
+            self.enabled = Category::ALL.iter().fold(0, |m, c| m | c.bit());
+        } else if on {
+            self.logging_on = true;
+            self.enabled |= mask;
+        } else {
+            self.enabled &= !mask;
+        }
+        Ok(())
+    }
+
+    /// Whether a message of this category would reach the importer (errors always do).
+    pub fn wants(&self, category: Category) -> bool {
+        self.callback.is_some()
+            && (category == Category::Error || (self.logging_on && self.enabled & category.bit() != 0))
+    }
+
+    pub fn log(&self, category: Category, message: &str) {
+        if !self.wants(category) {
+            return;
+        }
+        let Some(callback) = self.callback else { return };
+        // The message is the logger's printf format: '%' must be doubled, and it cannot hold NUL.
+        let escaped: String =
+            message.chars().filter(|&c| c != '\0').flat_map(|c| (c == '%').then_some('%').into_iter().chain([c])).collect();
+        let Ok(text) = CString::new(escaped) else { return };
+        let name: *const c_char = self.instance_name.as_ptr();
+        // SAFETY: `callback` is the logger the importer gave to fmi2Instantiate, called with the
+        // signature of fmi2CallbackLogger; the environment is passed back untouched; the three
+        // strings are NUL-terminated and owned by us until the call returns; the message has no
+        // unescaped '%', so a printf-style logger reads no variadic argument.
+        unsafe { callback(self.environment, name, category.status(), category.name().as_ptr(), text.as_ptr()) };
+    }
+}

@@ -1,0 +1,187 @@
+//! An explicit Runge–Kutta integrator of order 8 with embedded error estimators of orders 5
+//! and 3 (DOP853), for models that must land exactly on each communication point.
+//!
+//! Method and coefficients: E. Hairer, S. P. Nørsett, G. Wanner, *Solving Ordinary Differential
+//! Equations I*, 2nd ed., Springer 1993, section II.10 (the tableau of their code DOP853).
+//! Error norm and step-size rule as described there: a weighted RMS norm of the two estimates,
+//! step factor 0.9·err^(-1/8) bounded to [0.2, 10].
+
+/// Accuracy asked of [`Dop853::integrate`]: per component, the local error is kept below
+/// `atol + rtol·|y|`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tolerance {
+    pub rtol: f64,
+    pub atol: f64,
+}
+
+/// Step-size memory of the integrator between calls (part of a model's FMU state).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Dop853 {
+    /// The step size the error control suggests next; 0 when unknown.
+    pub next_step: f64,
+}
+
+/// Counters of one call, for benchmarks and tests.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Stats {
+    pub accepted: u32,
+    pub rejected: u32,
+    pub evaluations: u32,
+}
+
+/// Most attempts one call may make before it gives up (a step-size collapse).
+const MAX_ATTEMPTS: u32 = 100_000;
+
+impl Dop853 {
+    /// Integrates `y' = f(t, y)` from `t0` to exactly `t1` (> `t0`), in place.
+    pub fn integrate<const N: usize>(
+        &mut self,
+        mut f: impl FnMut(f64, &[f64; N]) -> [f64; N],
+        t0: f64,
+        y: &mut [f64; N],
+        t1: f64,
+        tol: Tolerance,
+    ) -> Result<Stats, String> {
+        let mut stats = Stats::default();
+        let mut t = t0;
+        let mut h = if self.next_step > 0.0 { self.next_step } else { t1 - t0 };
+        let mut k = [[0.0; N]; 12];
+        k[0] = f(t, y);
+        stats.evaluations += 1;
+        while t < t1 {
+            if stats.accepted + stats.rejected >= MAX_ATTEMPTS {
+                return Err(format!("the integrator made {MAX_ATTEMPTS} attempts without reaching t = {t1}"));
+            }
+            let remaining = t1 - t;
+            let last = h >= remaining;
+            let step = if last { remaining } else { h };
+            for i in 1..12 {
+                let mut yi = *y;
+                for (j, kj) in k.iter().enumerate().take(i) {
+                    let a = A[i][j];
+                    if a != 0.0 {
+                        for n in 0..N {
+                            yi[n] += step * a * kj[n];
+                        }
+                    }
+                }
+                k[i] = f(t + C[i] * step, &yi);
+            }
+            stats.evaluations += 11;
+            let mut y_new = *y;
+            let (mut e5, mut e3) = (0.0, 0.0);
+            for n in 0..N {
+                let (mut incr, mut err5, mut err3) = (0.0, 0.0, 0.0);
+                for i in 0..12 {
+                    incr += B[i] * k[i][n];
+                    err5 += E5[i] * k[i][n];
+                    err3 += E3[i] * k[i][n];
+                }
+                y_new[n] += step * incr;
+                let scale = tol.atol + tol.rtol * y[n].abs().max(y_new[n].abs());
+                e5 += (err5 / scale).powi(2);
+                e3 += (err3 / scale).powi(2);
+            }
+            let denom = e5 + 0.01 * e3;
+            let err = if denom > 0.0 { step * e5 / (denom * N as f64).sqrt() } else { 0.0 };
+            if !err.is_finite() || y_new.iter().any(|v| !v.is_finite()) {
+                // A non-finite trial is treated as a rejection with the strongest reduction.
+                h = step * 0.2;
+                stats.rejected += 1;
+            } else if err <= 1.0 {
+                let factor = if err == 0.0 { 10.0 } else { (0.9 * err.powf(-1.0 / 8.0)).min(10.0) };
+                let suggestion = step * factor;
+                // A step shortened to land on t1 says little about the natural step size.
+                h = if last { suggestion.max(h) } else { suggestion };
+                t = if last { t1 } else { t + step };
+                *y = y_new;
+                stats.accepted += 1;
+                if t < t1 {
+                    k[0] = f(t, y);
+                    stats.evaluations += 1;
+                }
+            } else {
+                h = step * (0.9 * err.powf(-1.0 / 8.0)).max(0.2);
+                stats.rejected += 1;
+            }
+            if h <= 16.0 * f64::EPSILON * t.abs().max(1e-3) {
+                return Err(format!("the step size collapsed to {h:e} at t = {t} (the solution is not smooth)"));
+            }
+        }
+        self.next_step = h;
+        Ok(stats)
+    }
+}
+
+// The DOP853 tableau (Hairer, Nørsett & Wanner, as above), rounded to the nearest f64: nodes C,
+// stage matrix A, weights B of the 8th-order solution, and the error estimators E5 and E3.
+const C: [f64; 12] = [0.0, 0.05260015195876773, 0.0789002279381516, 0.1183503419072274, 0.2816496580927726, 0.3333333333333333, 0.25, 0.3076923076923077, 0.6512820512820513, 0.6, 0.8571428571428571, 1.0];
+const A: [[f64; 12]; 12] = [
+    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [0.05260015195876773, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [0.0197250569845379, 0.0591751709536137, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [0.02958758547680685, 0.0, 0.08876275643042054, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [0.2413651341592667, 0.0, -0.8845494793282861, 0.924834003261792, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [0.037037037037037035, 0.0, 0.0, 0.17082860872947386, 0.12546768756682242, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [0.037109375, 0.0, 0.0, 0.17025221101954405, 0.06021653898045596, -0.017578125, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [0.03709200011850479, 0.0, 0.0, 0.17038392571223998, 0.10726203044637328, -0.015319437748624402, 0.008273789163814023, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [0.6241109587160757, 0.0, 0.0, -3.3608926294469414, -0.868219346841726, 27.59209969944671, 20.154067550477894, -43.48988418106996, 0.0, 0.0, 0.0, 0.0],
+    [0.47766253643826434, 0.0, 0.0, -2.4881146199716677, -0.590290826836843, 21.230051448181193, 15.279233632882423, -33.28821096898486, -0.020331201708508627, 0.0, 0.0, 0.0],
+    [-0.9371424300859873, 0.0, 0.0, 5.186372428844064, 1.0914373489967295, -8.149787010746927, -18.52006565999696, 22.739487099350505, 2.4936055526796523, -3.0467644718982196, 0.0, 0.0],
+    [2.273310147516538, 0.0, 0.0, -10.53449546673725, -2.0008720582248625, -17.9589318631188, 27.94888452941996, -2.8589982771350235, -8.87285693353063, 12.360567175794303, 0.6433927460157636, 0.0],
+];
+const B: [f64; 12] = [0.054293734116568765, 0.0, 0.0, 0.0, 0.0, 4.450312892752409, 1.8915178993145003, -5.801203960010585, 0.3111643669578199, -0.1521609496625161, 0.20136540080403034, 0.04471061572777259];
+const E3: [f64; 12] = [-0.18980075407240762, 0.0, 0.0, 0.0, 0.0, 4.450312892752409, 1.8915178993145003, -5.801203960010585, -0.4226823213237919, -0.1521609496625161, 0.20136540080403034, 0.02265179219836082];
+const E5: [f64; 12] = [0.01312004499419488, 0.0, 0.0, 0.0, 0.0, -1.2251564463762044, -0.4957589496572502, 1.6643771824549864, -0.35032884874997366, 0.3341791187130175, 0.08192320648511571, -0.022355307863886294];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const TIGHT: Tolerance = Tolerance { rtol: 1e-12, atol: 1e-12 };
+
+    #[test]
+    fn harmonic_oscillator_matches_closed_form() {
+        // y'' = -w² y, y(0) = 1, y'(0) = 0  →  y = cos wt.
+        let w = 117.0;
+        let mut y = [1.0, 0.0];
+        let mut ode = Dop853::default();
+        let h = 1e-3;
+        for k in 0..2000 {
+            let t = k as f64 * h;
+            ode.integrate(|_, y| [y[1], -w * w * y[0]], t, &mut y, t + h, TIGHT).unwrap();
+            let exact = (w * (t + h)).cos();
+            assert!((y[0] - exact).abs() < 1e-9, "at t = {}: {} vs {exact}", t + h, y[0]);
+        }
+    }
+
+    #[test]
+    fn lands_exactly_on_the_end_point_for_odd_steps() {
+        let mut y = [0.0];
+        let mut ode = Dop853::default();
+        let mut t = 0.0;
+        for h in [0.3, 1e-4, 0.0123, 2.5] {
+            let mut latest = f64::NEG_INFINITY;
+            ode.integrate(|s, _| { latest = latest.max(s); [1.0] }, t, &mut y, t + h, TIGHT).unwrap();
+            t += h;
+            assert_eq!(latest, t, "the last stage is evaluated at t1 itself");
+            assert!((y[0] - t).abs() <= 1e-15 * t, "integrating 1 must give t: {} vs {t}", y[0]);
+        }
+    }
+
+    #[test]
+    fn exponential_growth_with_many_steps() {
+        let mut y = [1.0];
+        let stats = Dop853::default().integrate(|_, y| [y[0]], 0.0, &mut y, 10.0, TIGHT).unwrap();
+        assert!(stats.accepted > 5);
+        assert!(((y[0] - 10f64.exp()) / 10f64.exp()).abs() < 1e-10);
+    }
+
+    #[test]
+    fn blow_up_is_an_error_not_a_hang() {
+        // y' = y², y(0) = 1 leaves every bound at t = 1.
+        let mut y = [1.0];
+        let r = Dop853::default().integrate(|_, y| [y[0] * y[0]], 0.0, &mut y, 2.0, TIGHT);
+        assert!(r.is_err());
+    }
+}

@@ -1,0 +1,338 @@
+//! The variable table: the one place where a model declares its variables.
+//!
+//! Everything an importer learns about a variable (name, value reference, causality,
+//! variability, initial, unit, start, min/max, description) and everything the FMU does with it
+//! (get/set dispatch, range checks, FMU state) comes from one [`Variable`] entry.
+
+use std::fmt;
+
+/// FMI 2.0 `causality`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    Input,
+    Output,
+    Local,
+}
+
+/// FMI 2.0 `variability` (the subset our models use).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variability {
+    /// Set before initialization only (a structural choice or a physical constant of the build).
+    Fixed,
+    /// May change between communication steps.
+    Tunable,
+    Continuous,
+}
+
+/// FMI 2.0 `initial`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Initial {
+    Exact,
+    Calculated,
+}
+
+/// A unit of the `UnitDefinitions`, with its SI base-unit exponents and display units.
+#[derive(Debug, PartialEq)]
+pub struct Unit {
+    pub name: &'static str,
+    /// Exponents of (kg, m, s, rad); zero entries are not written.
+    pub kg: i8,
+    pub m: i8,
+    pub s: i8,
+    pub rad: i8,
+    /// Display units: (name, factor), where display value = factor * value.
+    pub display: &'static [(&'static str, f64)],
+}
+
+/// A physical quantity: the `SimpleType` a Real variable is declared with.
+#[derive(Debug, PartialEq)]
+pub struct Quantity {
+    /// Name of the SimpleType (and its `quantity` attribute).
+    pub name: &'static str,
+    pub unit: &'static Unit,
+    pub display_unit: Option<&'static str>,
+}
+
+pub mod units {
+    //! The units our FMUs use. Factors: 180/π deg per rad; 60/(2π) rpm per rad/s.
+    use super::Unit;
+    const DEG: f64 = 180.0 / std::f64::consts::PI;
+    const RPM: f64 = 60.0 / (2.0 * std::f64::consts::PI);
+
+    pub static RAD: Unit = Unit { name: "rad", kg: 0, m: 0, s: 0, rad: 1, display: &[("deg", DEG)] };
+    pub static RAD_PER_S: Unit = Unit {
+        name: "rad/s",
+        kg: 0,
+        m: 0,
+        s: -1,
+        rad: 1,
+        display: &[("rpm", RPM), ("deg/s", DEG)],
+    };
+    pub static RAD_PER_S2: Unit = Unit { name: "rad/s2", kg: 0, m: 0, s: -2, rad: 1, display: &[] };
+    pub static NM: Unit = Unit { name: "N.m", kg: 1, m: 2, s: -2, rad: 0, display: &[] };
+    pub static KG_M2: Unit = Unit { name: "kg.m2", kg: 1, m: 2, s: 0, rad: 0, display: &[] };
+    pub static NM_PER_RAD: Unit = Unit { name: "N.m/rad", kg: 1, m: 2, s: -2, rad: -1, display: &[] };
+    pub static NMS_PER_RAD: Unit =
+        Unit { name: "N.m.s/rad", kg: 1, m: 2, s: -1, rad: -1, display: &[] };
+    pub static NM_PER_RAD_S: Unit =
+        Unit { name: "N.m/(rad.s)", kg: 1, m: 2, s: -3, rad: -1, display: &[] };
+    pub static PER_S: Unit = Unit { name: "1/s", kg: 0, m: 0, s: -1, rad: 0, display: &[] };
+    pub static PER_RAD2: Unit = Unit { name: "1/rad2", kg: 0, m: 0, s: 0, rad: -2, display: &[] };
+    pub static KG: Unit = Unit { name: "kg", kg: 1, m: 0, s: 0, rad: 0, display: &[] };
+    pub static M: Unit = Unit { name: "m", kg: 0, m: 1, s: 0, rad: 0, display: &[] };
+    pub static M_PER_S2: Unit = Unit { name: "m/s2", kg: 0, m: 1, s: -2, rad: 0, display: &[] };
+    pub static S: Unit = Unit { name: "s", kg: 0, m: 0, s: 1, rad: 0, display: &[] };
+}
+
+pub mod quantities {
+    //! SimpleTypes for the quantities of rotational mechanics.
+    use super::{units, Quantity};
+
+    pub static ANGLE: Quantity = Quantity { name: "Angle", unit: &units::RAD, display_unit: Some("deg") };
+    pub static ANGULAR_VELOCITY: Quantity =
+        Quantity { name: "AngularVelocity", unit: &units::RAD_PER_S, display_unit: Some("rpm") };
+    pub static ANGULAR_ACCELERATION: Quantity =
+        Quantity { name: "AngularAcceleration", unit: &units::RAD_PER_S2, display_unit: None };
+    pub static TORQUE: Quantity = Quantity { name: "Torque", unit: &units::NM, display_unit: None };
+    pub static INERTIA: Quantity = Quantity { name: "Inertia", unit: &units::KG_M2, display_unit: None };
+    pub static ROTATIONAL_STIFFNESS: Quantity =
+        Quantity { name: "RotationalSpringConstant", unit: &units::NM_PER_RAD, display_unit: None };
+    pub static ROTATIONAL_DAMPING: Quantity =
+        Quantity { name: "RotationalDampingConstant", unit: &units::NMS_PER_RAD, display_unit: None };
+    pub static MASS: Quantity = Quantity { name: "Mass", unit: &units::KG, display_unit: None };
+    pub static LENGTH: Quantity = Quantity { name: "Length", unit: &units::M, display_unit: None };
+    pub static ACCELERATION: Quantity =
+        Quantity { name: "Acceleration", unit: &units::M_PER_S2, display_unit: None };
+    pub static TIME: Quantity = Quantity { name: "Time", unit: &units::S, display_unit: None };
+}
+
+/// An Enumeration type of the `TypeDefinitions`; items are numbered from 1.
+#[derive(Debug, PartialEq)]
+pub struct EnumType {
+    pub name: &'static str,
+    /// (item name, description); item k (0-based) has value k + 1.
+    pub items: &'static [(&'static str, &'static str)],
+}
+
+impl EnumType {
+    pub fn contains(&self, value: i32) -> bool {
+        value >= 1 && (value as usize) <= self.items.len()
+    }
+    pub fn item_name(&self, value: i32) -> Option<&'static str> {
+        self.contains(value).then(|| self.items[value as usize - 1].0)
+    }
+}
+
+/// Accepted values of a Real variable. `min`/`max` are written to the XML; `positive` also
+/// rejects zero (the XML then states min="0", and the description says "> 0").
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Range {
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub positive: bool,
+}
+
+impl Range {
+    pub const ANY: Range = Range { min: None, max: None, positive: false };
+    pub const NON_NEGATIVE: Range = Range { min: Some(0.0), max: None, positive: false };
+    pub const POSITIVE: Range = Range { min: Some(0.0), max: None, positive: true };
+
+    /// Why `value` is not accepted, if it is not.
+    pub fn violation(&self, value: f64) -> Option<String> {
+        if !value.is_finite() {
+            return Some(format!("{value} is not a finite number"));
+        }
+        if self.positive && value <= 0.0 {
+            return Some(format!("{value} is not > 0"));
+        }
+        if let Some(min) = self.min {
+            if value < min {
+                return Some(format!("{value} is below its minimum {min}"));
+            }
+        }
+        if let Some(max) = self.max {
+            if value > max {
+                return Some(format!("{value} is above its maximum {max}"));
+            }
+        }
+        None
+    }
+}
+
+/// How the framework reaches a variable's storage in the model.
+pub enum Access<M> {
+    Real { value: fn(&mut M) -> &mut f64, quantity: Option<&'static Quantity>, start: f64, range: Range },
+    Enumeration { value: fn(&mut M) -> &mut i32, ty: &'static EnumType, start: i32 },
+}
+
+/// One row of the variable table.
+pub struct Variable<M> {
+    pub name: &'static str,
+    pub vr: u32,
+    pub description: &'static str,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub access: Access<M>,
+    /// For outputs: the value references of the inputs it depends on directly (feedthrough).
+    pub depends_on: &'static [u32],
+}
+
+impl<M> Variable<M> {
+    /// The `initial` attribute this variable gets (FMI 2.0 table of allowed combinations).
+    pub fn initial(&self) -> Option<Initial> {
+        match self.causality {
+            Causality::Parameter => Some(Initial::Exact),
+            Causality::Output => Some(Initial::Calculated),
+            Causality::Input | Causality::Local => None,
+        }
+    }
+
+    /// Whether the variable has a `start` attribute in the XML.
+    pub fn has_start(&self) -> bool {
+        matches!(self.causality, Causality::Parameter | Causality::Input)
+    }
+
+    pub fn is_real(&self) -> bool {
+        matches!(self.access, Access::Real { .. })
+    }
+}
+
+impl<M> fmt::Debug for Variable<M> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "Variable({} vr={})", self.name, self.vr)
+    }
+}
+
+/// Shorthands for table rows, so that a model's table reads as a table.
+pub mod decl {
+    use super::*;
+
+    pub const fn input<M>(
+        vr: u32,
+        name: &'static str,
+        quantity: &'static Quantity,
+        value: fn(&mut M) -> &mut f64,
+        description: &'static str,
+    ) -> Variable<M> {
+        Variable {
+            name,
+            vr,
+            description,
+            causality: Causality::Input,
+            variability: Variability::Continuous,
+            access: Access::Real { value, quantity: Some(quantity), start: 0.0, range: Range::ANY },
+            depends_on: &[],
+        }
+    }
+
+    pub const fn output<M>(
+        vr: u32,
+        name: &'static str,
+        quantity: &'static Quantity,
+        value: fn(&mut M) -> &mut f64,
+        depends_on: &'static [u32],
+        description: &'static str,
+    ) -> Variable<M> {
+        Variable {
+            name,
+            vr,
+            description,
+            causality: Causality::Output,
+            variability: Variability::Continuous,
+            access: Access::Real { value, quantity: Some(quantity), start: 0.0, range: Range::ANY },
+            depends_on,
+        }
+    }
+
+    /// A Real parameter. `quantity` None means dimensionless.
+    #[allow(clippy::too_many_arguments)]
+    pub const fn parameter<M>(
+        vr: u32,
+        name: &'static str,
+        variability: Variability,
+        quantity: Option<&'static Quantity>,
+        start: f64,
+        range: Range,
+        value: fn(&mut M) -> &mut f64,
+        description: &'static str,
+    ) -> Variable<M> {
+        Variable {
+            name,
+            vr,
+            description,
+            causality: Causality::Parameter,
+            variability,
+            access: Access::Real { value, quantity, start, range },
+            depends_on: &[],
+        }
+    }
+
+    pub const fn enumeration<M>(
+        vr: u32,
+        name: &'static str,
+        variability: Variability,
+        ty: &'static EnumType,
+        start: i32,
+        value: fn(&mut M) -> &mut i32,
+        description: &'static str,
+    ) -> Variable<M> {
+        Variable {
+            name,
+            vr,
+            description,
+            causality: Causality::Parameter,
+            variability,
+            access: Access::Enumeration { value, ty, start },
+            depends_on: &[],
+        }
+    }
+}
+
+/// Checks that a table is well formed: unique names and value references, starts inside their
+/// ranges, enumeration starts valid, dependencies naming inputs. Every FMU's unit tests call it,
+/// and `fmi2Instantiate` refuses a malformed table.
+pub fn check_table<M>(table: &[Variable<M>]) -> Result<(), String> {
+    for (i, v) in table.iter().enumerate() {
+        if v.name.is_empty() || v.description.is_empty() {
+            return Err(format!("variable #{i} needs a name and a description"));
+        }
+        if table[..i].iter().any(|w| w.name == v.name) {
+            return Err(format!("variable name {} is declared twice", v.name));
+        }
+        if table[..i].iter().any(|w| w.vr == v.vr && w.is_real() == v.is_real()) {
+            return Err(format!("value reference {} is used twice ({})", v.vr, v.name));
+        }
+        if v.vr > u16::MAX as u32 {
+            return Err(format!("value reference of {} is too large", v.name));
+        }
+        match &v.access {
+            Access::Real { start, range, .. } => {
+                if let Some(why) = range.violation(*start) {
+                    return Err(format!("start of {}: {why}", v.name));
+                }
+            }
+            Access::Enumeration { ty, start, .. } => {
+                if !ty.contains(*start) {
+                    return Err(format!("start of {} is not an item of {}", v.name, ty.name));
+                }
+            }
+        }
+        for dep in v.depends_on {
+            let ok = table.iter().any(|w| w.vr == *dep && w.causality == Causality::Input && w.is_real());
+            if v.causality != Causality::Output || !ok {
+                return Err(format!("{} depends on vr {dep}, which is not an input", v.name));
+            }
+        }
+        let combination_ok = match v.causality {
+            Causality::Parameter => v.variability != Variability::Continuous,
+            Causality::Input | Causality::Output | Causality::Local => {
+                v.variability == Variability::Continuous
+            }
+        };
+        if !combination_ok {
+            return Err(format!("{}: causality and variability do not fit", v.name));
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,233 @@
+//! The two-mass model of a flexible joint and its integration between communication points.
+//!
+//! States x = (θ_l, ω_l, θ_m, ω_m):
+//!
+//! ```text
+//! J_l ω_l' = K(θ_m − θ_l) + C(ω_m − ω_l) − m·g·(d/2)·sin θ_l − τ_l
+//! J_m ω_m' = τ_m − K(θ_m − θ_l) − C(ω_m − ω_l)
+//! ```
+
+use fmu_framework::ode::{Dop853, Tolerance};
+use fmu_framework::{DefaultExperiment, Experiment, Model, ModelError};
+
+/// Physical parameters (SI units).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Params {
+    pub j_m: f64,
+    pub j_l: f64,
+    pub k: f64,
+    pub c: f64,
+    pub m_link: f64,
+    pub d_link: f64,
+    pub g: f64,
+}
+
+impl Params {
+    /// Table 1 of paper 1, horizontal arm, no damping.
+    pub const TABLE_1: Params = Params { j_m: 0.00143, j_l: 0.00173, k: 10.658, c: 0.0, m_link: 0.0, d_link: 0.5, g: 9.81 };
+
+    /// Amplitude of the gravity torque, m·g·d/2.
+    pub fn gravity_torque(&self) -> f64 {
+        self.m_link * self.g * self.d_link / 2.0
+    }
+
+    /// Shaft torque K(θ_m − θ_l) + C(ω_m − ω_l).
+    pub fn shaft_torque(&self, x: &[f64; 4]) -> f64 {
+        self.k * (x[2] - x[0]) + self.c * (x[3] - x[1])
+    }
+
+    /// dx/dt for motor torque `tau_m` and load torque `tau_l`.
+    pub fn derivatives(&self, x: &[f64; 4], tau_m: f64, tau_l: f64) -> [f64; 4] {
+        let tau_s = self.shaft_torque(x);
+        let gravity = if self.m_link == 0.0 { 0.0 } else { self.gravity_torque() * x[0].sin() };
+        [x[1], (tau_s - gravity - tau_l) / self.j_l, x[3], (tau_m - tau_s) / self.j_m]
+    }
+
+    /// Natural resonance of the free joint, (1/2π)·sqrt(K(1/J_m + 1/J_l)) in Hz (paper 1, eq. 3).
+    pub fn resonance_hz(&self) -> f64 {
+        (self.k * (1.0 / self.j_m + 1.0 / self.j_l)).sqrt() / (2.0 * std::f64::consts::PI)
+    }
+
+    /// Kinetic + elastic + gravitational energy (paper 1, eq. 19), zero at rest at θ = 0.
+    pub fn energy(&self, x: &[f64; 4]) -> f64 {
+        0.5 * self.j_l * x[1] * x[1]
+            + 0.5 * self.j_m * x[3] * x[3]
+            + 0.5 * self.k * (x[2] - x[0]).powi(2)
+            + self.gravity_torque() * (1.0 - x[0].cos())
+    }
+}
+
+/// The plant FMU's model: inputs, parameters, state, and integrator memory.
+#[derive(Clone, Debug, Default)]
+pub struct Plant {
+    pub tau_m: f64,
+    pub tau_l: f64,
+    /// (θ_l, ω_l, θ_m, ω_m): the state and four of the outputs.
+    pub x: [f64; 4],
+    pub tau_s: f64,
+    pub p: Params,
+    /// Initial state (θ_l, ω_l, θ_m, ω_m).
+    pub x_start: [f64; 4],
+    tolerance: Option<Tolerance>,
+    integrator: Dop853,
+}
+
+impl Plant {
+    /// The integrator's tolerance for an experiment's relative tolerance `rtol`: the same
+    /// bound, absolute, for angles (rad) and velocities (rad/s).
+    pub fn tolerance_for(rtol: f64) -> Tolerance {
+        Tolerance { rtol, atol: rtol }
+    }
+}
+
+impl Model for Plant {
+    const NAME: &'static str = "FlexibleJointPlant";
+    const DESCRIPTION: &'static str =
+        "Single-link robot arm with a flexible joint: two-mass model (motor and link inertia, shaft stiffness and damping, gravity, load torque)";
+    const DEFAULT_EXPERIMENT: DefaultExperiment =
+        DefaultExperiment { start_time: 0.0, stop_time: 2.0, tolerance: 1e-10, step_size: 1e-3 };
+
+    fn variables() -> &'static [fmu_framework::Variable<Self>] {
+        &crate::variables::VARIABLES
+    }
+
+    fn initialize(&mut self, experiment: &Experiment) -> Result<(), ModelError> {
+        self.x = self.x_start;
+        self.tolerance =
+            Some(Self::tolerance_for(experiment.tolerance.unwrap_or(Self::DEFAULT_EXPERIMENT.tolerance)));
+        self.integrator = Dop853::default();
+        Ok(())
+    }
+
+    fn update_outputs(&mut self) {
+        self.tau_s = self.p.shaft_torque(&self.x);
+    }
+
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), ModelError> {
+        let (p, tau_m, tau_l) = (self.p, self.tau_m, self.tau_l);
+        let tolerance = self.tolerance.ok_or("the plant was not initialized")?;
+        self.integrator
+            .integrate(|_, x| p.derivatives(x, tau_m, tau_l), t, &mut self.x, t + h, tolerance)
+            .map_err(ModelError)?;
+        Ok(())
+    }
+
+    fn save_internal(&self, out: &mut Vec<f64>) {
+        let tol = self.tolerance.unwrap_or(Tolerance { rtol: 0.0, atol: 0.0 });
+        out.extend([self.integrator.next_step, tol.rtol, tol.atol]);
+    }
+
+    fn restore_internal(&mut self, values: &[f64]) -> Result<(), ModelError> {
+        let &[next_step, rtol, atol] = values else {
+            return Err(format!("expected 3 internal values, found {}", values.len()).into());
+        };
+        if !(next_step.is_finite() && next_step >= 0.0 && rtol.is_finite() && atol.is_finite()) {
+            return Err("invalid integrator state".into());
+        }
+        self.integrator.next_step = next_step;
+        // rtol = 0 encodes "not initialized yet".
+        self.tolerance = (rtol > 0.0 && atol > 0.0).then_some(Tolerance { rtol, atol });
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn plant_with(p: Params, x0: [f64; 4]) -> Plant {
+        let mut plant = Plant { p, x_start: x0, ..Plant::default() };
+        plant.initialize(&Experiment { start_time: 0.0, tolerance: Some(1e-12) }).unwrap();
+        plant
+    }
+
+    #[test]
+    fn resonance_of_table_1_is_18_57_hz() {
+        let f = Params::TABLE_1.resonance_hz();
+        assert!((f - 18.57).abs() < 0.005, "resonance {f} Hz");
+    }
+
+    #[test]
+    fn linearisation_oscillates_at_the_resonance() {
+        // With no input and no damping, a twisted shaft oscillates at the resonance around a
+        // fixed centre of mass: the deflection crosses zero every half period.
+        let p = Params::TABLE_1;
+        let mut plant = plant_with(p, [0.0, 0.0, 0.01, 0.0]);
+        let h = 1e-5;
+        let mut crossings = Vec::new();
+        let mut prev = plant.x[2] - plant.x[0];
+        for k in 0..20_000 {
+            plant.do_step(k as f64 * h, h).unwrap();
+            let d = plant.x[2] - plant.x[0];
+            if prev.signum() != d.signum() {
+                crossings.push(k as f64 * h);
+            }
+            prev = d;
+        }
+        let periods = (crossings.len() - 1) as f64 / 2.0;
+        let f = periods / (crossings.last().unwrap() - crossings[0]);
+        assert!((f - p.resonance_hz()).abs() < 0.01, "measured {f} Hz, expected {}", p.resonance_hz());
+    }
+
+    #[test]
+    fn energy_is_conserved_without_damping_and_input() {
+        for m_link in [0.0, 0.8] {
+            let p = Params { m_link, ..Params::TABLE_1 };
+            let mut plant = plant_with(p, [0.4, -1.0, 0.5, 2.0]);
+            let e0 = p.energy(&plant.x);
+            for k in 0..2000 {
+                plant.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+            }
+            let e1 = p.energy(&plant.x);
+            assert!(((e1 - e0) / e0).abs() < 1e-9, "energy {e0} → {e1} (m_link = {m_link})");
+        }
+    }
+
+    #[test]
+    fn damping_dissipates_energy() {
+        let p = Params { c: 0.01, ..Params::TABLE_1 };
+        let mut plant = plant_with(p, [0.0, 0.0, 0.05, 0.0]);
+        let e0 = p.energy(&plant.x);
+        let mut last = e0;
+        for k in 0..500 {
+            plant.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+            let e = p.energy(&plant.x);
+            assert!(e <= last * (1.0 + 1e-12), "energy rose from {last} to {e}");
+            last = e;
+        }
+        assert!(last < 0.5 * e0);
+    }
+
+    #[test]
+    fn static_equilibrium_under_gravity_and_torque() {
+        // Holding torque m g d/2 sin θ at θ_l = θ: nothing moves, the shaft carries the load.
+        let p = Params { m_link: 1.0, ..Params::TABLE_1 };
+        let theta: f64 = 0.3;
+        let hold = p.gravity_torque() * theta.sin();
+        let x = [theta, 0.0, theta + hold / p.k, 0.0];
+        let dx = p.derivatives(&x, hold, 0.0);
+        assert!(dx.iter().all(|v| v.abs() < 1e-12), "{dx:?}");
+        assert!((p.shaft_torque(&x) - hold).abs() < 1e-15);
+    }
+
+    #[test]
+    fn load_torque_opposes_the_link() {
+        let dx = Params::TABLE_1.derivatives(&[0.0; 4], 0.0, 0.1);
+        assert!(dx[1] < 0.0 && dx[3] == 0.0);
+    }
+
+    #[test]
+    fn internal_state_round_trip() {
+        let mut plant = plant_with(Params::TABLE_1, [0.0; 4]);
+        plant.tau_m = 0.1;
+        plant.do_step(0.0, 1e-3).unwrap();
+        let mut v = Vec::new();
+        plant.save_internal(&mut v);
+        let mut other = Plant::default();
+        other.restore_internal(&v).unwrap();
+        assert_eq!(other.integrator, plant.integrator);
+        assert_eq!(other.tolerance, plant.tolerance);
+        assert!(other.restore_internal(&v[..2]).is_err());
+        assert!(other.restore_internal(&[f64::NAN, 1e-10, 1e-10]).is_err());
+    }
+}

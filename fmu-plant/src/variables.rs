@@ -1,0 +1,60 @@
+//! The variable table of `FlexibleJointPlant` (MODEL.md §1): the single source of the model
+//! description and of get/set.
+
+use fmu_framework::decl::{input, output, parameter};
+use fmu_framework::quantities::*;
+use fmu_framework::{Range, Variability::*, Variable};
+
+use crate::model::Plant;
+
+/// Value references of the inputs, for the outputs' dependency lists.
+pub mod vr {
+    pub const TAU_M: u32 = 0;
+    pub const TAU_L: u32 = 1;
+}
+
+pub static VARIABLES: [Variable<Plant>; 18] = [
+    input(vr::TAU_M, "tau_m", &TORQUE, |m| &mut m.tau_m, "Motor torque"),
+    input(vr::TAU_L, "tau_l", &TORQUE, |m| &mut m.tau_l, "External load torque on the link (opposes positive link motion)"),
+    output(2, "theta_l", &ANGLE, |m| &mut m.x[0], &[], "Link angle"),
+    output(3, "omega_l", &ANGULAR_VELOCITY, |m| &mut m.x[1], &[], "Link angular velocity"),
+    output(4, "theta_m", &ANGLE, |m| &mut m.x[2], &[], "Motor angle"),
+    output(5, "omega_m", &ANGULAR_VELOCITY, |m| &mut m.x[3], &[], "Motor angular velocity"),
+    output(6, "tau_s", &TORQUE, |m| &mut m.tau_s, &[], "Shaft torque K(theta_m - theta_l) + C(omega_m - omega_l)"),
+    parameter(7, "J_m", Fixed, Some(&INERTIA), 0.00143, Range::POSITIVE, |m| &mut m.p.j_m, "Motor-side inertia (> 0)"),
+    parameter(8, "J_l", Fixed, Some(&INERTIA), 0.00173, Range::POSITIVE, |m| &mut m.p.j_l, "Link-side inertia (> 0)"),
+    parameter(9, "K", Fixed, Some(&ROTATIONAL_STIFFNESS), 10.658, Range::POSITIVE, |m| &mut m.p.k, "Shaft stiffness (> 0)"),
+    parameter(10, "C", Tunable, Some(&ROTATIONAL_DAMPING), 0.0, Range::NON_NEGATIVE, |m| &mut m.p.c, "Shaft damping"),
+    parameter(11, "m_link", Tunable, Some(&MASS), 0.0, Range::NON_NEGATIVE, |m| &mut m.p.m_link, "Link mass for the gravity torque m g (d/2) sin(theta_l); 0 is a horizontal arm"),
+    parameter(12, "d_link", Fixed, Some(&LENGTH), 0.5, Range::NON_NEGATIVE, |m| &mut m.p.d_link, "Link length (centre of mass at d/2)"),
+    parameter(13, "g", Fixed, Some(&ACCELERATION), 9.81, Range::ANY, |m| &mut m.p.g, "Gravitational acceleration"),
+    parameter(14, "theta_l_start", Fixed, Some(&ANGLE), 0.0, Range::ANY, |m| &mut m.x_start[0], "Initial link angle"),
+    parameter(15, "omega_l_start", Fixed, Some(&ANGULAR_VELOCITY), 0.0, Range::ANY, |m| &mut m.x_start[1], "Initial link angular velocity"),
+    parameter(16, "theta_m_start", Fixed, Some(&ANGLE), 0.0, Range::ANY, |m| &mut m.x_start[2], "Initial motor angle"),
+    parameter(17, "omega_m_start", Fixed, Some(&ANGULAR_VELOCITY), 0.0, Range::ANY, |m| &mut m.x_start[3], "Initial motor angular velocity"),
+];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fmu_framework::{variables::check_table, xml, Model};
+
+    #[test]
+    fn table_is_well_formed() {
+        check_table(&VARIABLES).unwrap();
+    }
+
+    /// The committed `modelDescription/FlexibleJointPlant.xml` is what the code generates.
+    /// Regenerate it with `UPDATE_MODEL_DESCRIPTIONS=1 cargo test`.
+    #[test]
+    fn committed_model_description_is_current() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../modelDescription/FlexibleJointPlant.xml");
+        let generated = xml::model_description::<Plant>();
+        if std::env::var_os("UPDATE_MODEL_DESCRIPTIONS").is_some() {
+            std::fs::write(path, &generated).unwrap();
+        }
+        let committed = std::fs::read_to_string(path).unwrap_or_default();
+        assert!(committed == generated, "{path} is out of date: run UPDATE_MODEL_DESCRIPTIONS=1 cargo test");
+        assert_eq!(Plant::variables().len(), 18);
+    }
+}

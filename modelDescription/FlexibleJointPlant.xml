@@ -1,0 +1,161 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="FlexibleJointPlant" guid="{c2b28783-2767-b503-5b73-ccd6c8c42584}" description="Single-link robot arm with a flexible joint: two-mass model (motor and link inertia, shaft stiffness and damping, gravity, load torque)" generationTool="fmu-framework 0.1.0 (Rust)" version="0.1.0" variableNamingConvention="flat">
+  <CoSimulation modelIdentifier="FlexibleJointPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="rpm" factor="9.549296585513721"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+    </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="Torque">
+      <Real quantity="Torque" unit="N.m"/>
+    </SimpleType>
+    <SimpleType name="Angle">
+      <Real quantity="Angle" unit="rad" displayUnit="deg"/>
+    </SimpleType>
+    <SimpleType name="AngularVelocity">
+      <Real quantity="AngularVelocity" unit="rad/s" displayUnit="rpm"/>
+    </SimpleType>
+    <SimpleType name="Inertia">
+      <Real quantity="Inertia" unit="kg.m2"/>
+    </SimpleType>
+    <SimpleType name="RotationalSpringConstant">
+      <Real quantity="RotationalSpringConstant" unit="N.m/rad"/>
+    </SimpleType>
+    <SimpleType name="RotationalDampingConstant">
+      <Real quantity="RotationalDampingConstant" unit="N.m.s/rad"/>
+    </SimpleType>
+    <SimpleType name="Mass">
+      <Real quantity="Mass" unit="kg"/>
+    </SimpleType>
+    <SimpleType name="Length">
+      <Real quantity="Length" unit="m"/>
+    </SimpleType>
+    <SimpleType name="Acceleration">
+      <Real quantity="Acceleration" unit="m/s2"/>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Errors: misuse of the FMI API, invalid values, failed steps (always logged)"/>
+    <Category name="logStatusWarning" description="Warnings"/>
+    <Category name="logCalls" description="Every FMI function call with its scalar arguments"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="2.0" tolerance="1e-10" stepSize="0.001"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="tau_m" valueReference="0" description="Motor torque" causality="input" variability="continuous">
+      <Real declaredType="Torque" unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="tau_l" valueReference="1" description="External load torque on the link (opposes positive link motion)" causality="input" variability="continuous">
+      <Real declaredType="Torque" unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="theta_l" valueReference="2" description="Link angle" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle" unit="rad"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="omega_l" valueReference="3" description="Link angular velocity" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="AngularVelocity" unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="theta_m" valueReference="4" description="Motor angle" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle" unit="rad"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="omega_m" valueReference="5" description="Motor angular velocity" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="AngularVelocity" unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="tau_s" valueReference="6" description="Shaft torque K(theta_m - theta_l) + C(omega_m - omega_l)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="J_m" valueReference="7" description="Motor-side inertia (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Inertia" unit="kg.m2" start="0.00143" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="J_l" valueReference="8" description="Link-side inertia (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Inertia" unit="kg.m2" start="0.00173" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="K" valueReference="9" description="Shaft stiffness (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="RotationalSpringConstant" unit="N.m/rad" start="10.658" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="C" valueReference="10" description="Shaft damping" causality="parameter" variability="tunable" initial="exact">
+      <Real declaredType="RotationalDampingConstant" unit="N.m.s/rad" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="m_link" valueReference="11" description="Link mass for the gravity torque m g (d/2) sin(theta_l); 0 is a horizontal arm" causality="parameter" variability="tunable" initial="exact">
+      <Real declaredType="Mass" unit="kg" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="d_link" valueReference="12" description="Link length (centre of mass at d/2)" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Length" unit="m" start="0.5" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="g" valueReference="13" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Acceleration" unit="m/s2" start="9.81"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="theta_l_start" valueReference="14" description="Initial link angle" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Angle" unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="omega_l_start" valueReference="15" description="Initial link angular velocity" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="AngularVelocity" unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="theta_m_start" valueReference="16" description="Initial motor angle" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Angle" unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="omega_m_start" valueReference="17" description="Initial motor angular velocity" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="AngularVelocity" unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="3" dependencies=""/>
+      <Unknown index="4" dependencies=""/>
+      <Unknown index="5" dependencies=""/>
+      <Unknown index="6" dependencies=""/>
+      <Unknown index="7" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="3"/>
+      <Unknown index="4"/>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

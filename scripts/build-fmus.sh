@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# Builds the release libraries of every FMU crate and packages them into dist/*.fmu.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+MODELS=(FlexibleJointPlant)
+cargo build --release --quiet -p fmu-plant
+cargo run --release --quiet -p fmu-pack -- "${MODELS[@]}"
