@@ -316,6 +316,99 @@ def test_two_instances_are_independent(plant_model_description, plant_unzip_dir,
         assert velocity_err <= VELOCITY_TOL
 
 
+def _new_slave(md, unzip_dir, name="plant"):
+    from fmpy.fmi2 import FMU2Slave
+
+    return FMU2Slave(
+        guid=md.guid, unzipDirectory=str(unzip_dir), modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name
+    )
+
+
+def _initialized_slave(md, unzip_dir, values):
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    fmu = _new_slave(md, unzip_dir)
+    fmu.instantiate()
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    fmu.setReal([vr[name] for name in values], [float(x) for x in values.values()])
+    fmu.exitInitializationMode()
+    return fmu, [vr[name] for name in ("theta_l", "omega_l", "theta_m", "omega_m")]
+
+
+def test_variable_communication_steps(plant_model_description, plant_unzip_dir, report):
+    """canHandleVariableCommunicationStepSize: an irregular grid (0.05 ms .. 30 ms) is as accurate."""
+    md = plant_model_description
+    if not md.coSimulation.canHandleVariableCommunicationStepSize:
+        pytest.skip("FMU does not declare canHandleVariableCommunicationStepSize")
+    values = ACCURACY_CASES["gravity_damped_load_all_starts"]
+    rng = np.random.default_rng(12345)
+    steps = rng.choice([5e-5, 1e-4, 1e-3, 2.5e-3, 1e-2, 3e-2], size=200)
+    times = np.concatenate([[0.0], np.cumsum(steps)])
+    fmu, out_vrs = _initialized_slave(md, plant_unzip_dir, values)
+    data = np.empty((times.size, 4))
+    try:
+        data[0] = fmu.getReal(out_vrs)
+        for k in range(steps.size):
+            fmu.doStep(currentCommunicationPoint=times[k], communicationStepSize=times[k + 1] - times[k])
+            data[k + 1] = fmu.getReal(out_vrs)
+        fmu.terminate()
+    finally:
+        fmu.freeInstance()
+        fmu.freeLibrary()
+    angle_err, velocity_err = max_errors(data, reference_for(values, times))
+    report(f"irregular grid to t={times[-1]:.3f}: max angle error {angle_err:.3e} rad, velocity {velocity_err:.3e} rad/s")
+    assert angle_err <= ANGLE_TOL
+    assert velocity_err <= VELOCITY_TOL
+
+
+def test_get_set_fmu_state(plant_model_description, plant_unzip_dir):
+    """canGetAndSetFMUstate / canSerializeFMUstate, when declared: restoring a saved state (directly or
+    through serialization) and stepping again reproduces the same outputs exactly."""
+    md = plant_model_description
+    if not md.coSimulation.canGetAndSetFMUstate:
+        pytest.skip("FMU does not declare canGetAndSetFMUstate")
+    values = ACCURACY_CASES["gravity_damped_load_all_starts"]
+    h, n_first, n_second = 1e-3, 300, 200
+    fmu, out_vrs = _initialized_slave(md, plant_unzip_dir, values)
+
+    def run(k0):
+        rows = []
+        for k in range(k0, k0 + n_second):
+            fmu.doStep(currentCommunicationPoint=k * h, communicationStepSize=h)
+            rows.append(fmu.getReal(out_vrs))
+        return np.array(rows)
+
+    try:
+        for k in range(n_first):
+            fmu.doStep(currentCommunicationPoint=k * h, communicationStepSize=h)
+        at_save = fmu.getReal(out_vrs)
+        state = fmu.getFMUstate()
+        first = run(n_first)
+
+        fmu.setFMUstate(state)
+        assert fmu.getReal(out_vrs) == at_save, "outputs after setFMUstate differ from those at getFMUstate"
+        again = run(n_first)
+        np.testing.assert_array_equal(again, first)
+
+        if md.coSimulation.canSerializeFMUstate:
+            blob = fmu.serializeFMUstate(state)
+            assert len(blob) > 0
+            restored = fmu.deSerializeFMUstate(blob)
+            fmu.setFMUstate(restored)
+            assert fmu.getReal(out_vrs) == at_save
+            np.testing.assert_array_equal(run(n_first), first)
+            fmu.freeFMUstate(restored)
+        fmu.freeFMUstate(state)
+        fmu.terminate()
+    finally:
+        fmu.freeInstance()
+        fmu.freeLibrary()
+
+    expected = reference_for(values, np.arange(n_first + n_second + 1) * h)[n_first + 1 :]
+    angle_err, velocity_err = max_errors(first, expected)
+    assert angle_err <= ANGLE_TOL and velocity_err <= VELOCITY_TOL
+
+
 # --------------------------------------------------------------------------- other tools
 
 

@@ -1,0 +1,166 @@
+//! The controller as a sampled-data system (MODEL.md §2, "Sampling").
+//!
+//! At a communication point t_k the importer sets the inputs and reads `tau_m`, which is
+//! computed from those inputs and the integrator state at t_k (direct feedthrough).
+//! `fmi2DoStep(t_k, h)` then advances the integrator by forward Euler over the step actually
+//! given, z_{k+1} = z_k + h·(integrand at t_k), with the inputs last set. The importer holds
+//! `tau_m` over the step (zero-order hold).
+
+use fmu_framework::{DefaultExperiment, Experiment, Model, ModelError};
+
+use crate::laws::{self, CascadePpi, Command, Measurement, NonlinearDamping, SlidingMode, VelocityFeedback};
+
+/// Values of the `mode` enumeration.
+pub mod mode {
+    pub const NONLINEAR_DAMPING: i32 = 1;
+    pub const CASCADE_PPI: i32 = 2;
+    pub const SLIDING_MODE: i32 = 3;
+}
+
+#[derive(Clone, Debug, Default)]
+pub struct Controller {
+    pub input: Measurement,
+    pub tau_m: f64,
+    pub mode: i32,
+    pub velocity_feedback: i32,
+    pub tau_max: f64,
+    pub ndc: NonlinearDamping,
+    pub ppi: CascadePpi,
+    pub smc: SlidingMode,
+    /// The integrator of the active law: z (NDC) or ξ (P-PI); unused by the sliding mode.
+    pub integral: f64,
+}
+
+impl Controller {
+    fn feedback(&self) -> VelocityFeedback {
+        if self.velocity_feedback == VelocityFeedback::Link as i32 {
+            VelocityFeedback::Link
+        } else {
+            VelocityFeedback::Motor
+        }
+    }
+
+    /// The active law's command for the current inputs and state, before saturation.
+    pub fn command(&self) -> Command {
+        match self.mode {
+            mode::CASCADE_PPI => self.ppi.command(&self.input, self.feedback(), self.integral),
+            mode::SLIDING_MODE => self.smc.command(&self.input),
+            _ => self.ndc.command(&self.input, self.integral),
+        }
+    }
+}
+
+impl Model for Controller {
+    const NAME: &'static str = "FlexibleJointController";
+    const DESCRIPTION: &'static str = "Sampled-data position controller for a flexible-joint arm: nonlinear damping (PI + nonlinear motor-velocity feedback), cascaded P-PI, or sliding mode";
+    const DEFAULT_EXPERIMENT: DefaultExperiment =
+        DefaultExperiment { start_time: 0.0, stop_time: 2.0, tolerance: 1e-10, step_size: 1e-3 };
+
+    fn variables() -> &'static [fmu_framework::Variable<Self>] {
+        &crate::variables::VARIABLES
+    }
+
+    fn initialize(&mut self, _experiment: &Experiment) -> Result<(), ModelError> {
+        self.integral = 0.0;
+        Ok(())
+    }
+
+    fn update_outputs(&mut self) {
+        self.tau_m = laws::saturate(self.command().torque, self.tau_max);
+    }
+
+    fn do_step(&mut self, _t: f64, h: f64) -> Result<(), ModelError> {
+        let command = self.command();
+        if laws::integrates(&command, self.tau_max) {
+            self.integral += h * command.integrand;
+        }
+        if !self.integral.is_finite() {
+            return Err("the integrator state is no longer finite".into());
+        }
+        Ok(())
+    }
+
+    fn save_internal(&self, out: &mut Vec<f64>) {
+        out.push(self.integral);
+    }
+
+    fn restore_internal(&mut self, values: &[f64]) -> Result<(), ModelError> {
+        match values {
+            &[integral] if integral.is_finite() => {
+                self.integral = integral;
+                Ok(())
+            }
+            _ => Err("expected one finite integrator state".into()),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fmu_framework::instance::Core;
+
+    fn controller(mode: i32) -> Controller {
+        let mut c = Core::<Controller>::fresh().model;
+        c.mode = mode;
+        c.initialize(&Experiment { start_time: 0.0, tolerance: None }).unwrap();
+        c
+    }
+
+    #[test]
+    fn defaults_are_the_papers_table_2() {
+        let c = controller(mode::NONLINEAR_DAMPING);
+        assert_eq!(c.ndc, NonlinearDamping::TABLE_2);
+        assert_eq!(c.ppi, CascadePpi::TABLE_2);
+        assert_eq!(c.velocity_feedback, VelocityFeedback::Motor as i32);
+        assert_eq!(c.tau_max, 0.0);
+    }
+
+    #[test]
+    fn output_is_direct_feedthrough_of_the_inputs_at_the_sample() {
+        let mut c = controller(mode::CASCADE_PPI);
+        c.input.theta_ref = 1.0;
+        c.update_outputs();
+        assert!((c.tau_m - 0.183 * 33.453).abs() < 1e-12);
+        c.input.theta_l = 1.0;
+        c.update_outputs();
+        assert_eq!(c.tau_m, 0.0);
+    }
+
+    #[test]
+    fn forward_euler_over_the_step_actually_given() {
+        let mut c = controller(mode::NONLINEAR_DAMPING);
+        c.input.theta_ref = 0.5;
+        c.do_step(0.0, 1e-3).unwrap();
+        assert!((c.integral - 0.5e-3).abs() < 1e-18);
+        c.input.theta_ref = -1.0;
+        c.do_step(1e-3, 4e-3).unwrap();
+        assert!((c.integral - (0.5e-3 - 4e-3)).abs() < 1e-18);
+    }
+
+    #[test]
+    fn integrator_holds_while_saturated_in_the_same_direction() {
+        let mut c = controller(mode::NONLINEAR_DAMPING);
+        c.tau_max = 0.5;
+        c.input.theta_ref = 1.0; // Kp·e = 11.2 N·m ≫ 0.5
+        c.update_outputs();
+        assert_eq!(c.tau_m, 0.5);
+        for k in 0..100 {
+            c.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+        }
+        assert_eq!(c.integral, 0.0, "no wind-up while saturated");
+        c.input.theta_ref = 0.01; // unsaturated now: integrates again
+        c.do_step(0.1, 1e-3).unwrap();
+        assert!(c.integral > 0.0);
+    }
+
+    #[test]
+    fn sliding_mode_has_no_integrator() {
+        let mut c = controller(mode::SLIDING_MODE);
+        c.input.theta_ref = 1.0;
+        c.do_step(0.0, 1e-3).unwrap();
+        assert_eq!(c.integral, 0.0);
+        c.update_outputs();
+        assert!(c.tau_m > 0.0);
+    }
+}
