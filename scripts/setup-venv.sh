@@ -38,6 +38,14 @@ hash_file() {
 }
 want_stamp="$(hash_file "$REQ_FILE") python-$py_version"
 
+# The project's own Python package (python/flexjoint) is importable from the venv through a
+# .pth file: no build step, and edits take effect at once.
+link_project_package() {
+    local site
+    site="$("$VENV_DIR/bin/python" -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')"
+    printf '%s\n' "$REPO_ROOT/python" > "$site/flexjoint-project.pth"
+}
+
 # A venv is usable only if its interpreter runs.
 if [ -x "$VENV_DIR/bin/python" ] && ! "$VENV_DIR/bin/python" -c 'import sys' >/dev/null 2>&1; then
     log "existing venv at $VENV_DIR is broken; recreating"
@@ -45,6 +53,7 @@ if [ -x "$VENV_DIR/bin/python" ] && ! "$VENV_DIR/bin/python" -c 'import sys' >/d
 fi
 
 if [ "${FORCE:-0}" != "1" ] && [ -f "$STAMP" ] && [ "$(cat "$STAMP")" = "$want_stamp" ]; then
+    link_project_package
     log "up to date ($VENV_DIR, requirements unchanged)"
     exit 0
 fi
@@ -68,5 +77,6 @@ log "installing requirements (this can take a few minutes on a fresh machine)"
     || die "installed packages fail to import"
 [ -x "$VENV_DIR/bin/fmutool" ] || die "fmutool not found in $VENV_DIR/bin"
 
+link_project_package
 printf '%s\n' "$want_stamp" > "$STAMP"
 log "done: $("$VENV_DIR/bin/python" -c 'import fmpy, numpy, scipy; print("fmpy", fmpy.__version__, "numpy", numpy.__version__, "scipy", scipy.__version__)')"

@@ -1,0 +1,199 @@
+"""A thin, fast layer over fmpy's FMU2Slave: variables by name, errors with the FMU's log.
+
+The ctypes functions that FMU2Slave loads are called directly with preallocated arrays
+(``Slave.port``), which keeps a communication step at a few microseconds.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import shutil
+from ctypes import byref
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import (
+    FMU2Slave,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+    fmi2FMUstate,
+    fmi2Integer,
+    fmi2Real,
+    fmi2ValueReference,
+)
+
+try:  # fmpy's native proxy formats the printf-style message before it reaches Python
+    from fmpy.logging import addLoggerProxy
+except Exception:  # pragma: no cover - platform without the proxy library
+    addLoggerProxy = None
+
+from fmpy import calloc, free
+
+STATUS = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
+
+
+@dataclass
+class LogRecord:
+    status: int
+    category: str
+    message: str
+
+    def __str__(self) -> str:
+        return f"[{STATUS[self.status] if self.status < len(STATUS) else self.status}] {self.message}"
+
+
+class FmuError(RuntimeError):
+    """An FMI call answered fmi2Error or worse; carries the FMU's log messages."""
+
+    def __init__(self, instance: str, function: str, status: int, log: list[LogRecord]):
+        self.instance, self.function, self.status, self.log = instance, function, status, list(log)
+        text = "; ".join(r.message for r in log if r.status >= 2) or "no message logged"
+        super().__init__(f"{instance}: {function} returned {STATUS[status] if status < len(STATUS) else status}: {text}")
+
+
+@dataclass
+class Port:
+    """A fixed list of Real variables read or written with one FMI call."""
+
+    names: tuple[str, ...]
+    vrs: ctypes.Array
+    values: ctypes.Array = field(repr=False)
+
+    def __len__(self) -> int:
+        return len(self.names)
+
+
+class Slave:
+    """One instance of a Co-Simulation FMU, created once and reused."""
+
+    def __init__(self, path: str | Path, instance_name: str | None = None, logging_on: bool = False):
+        self.path = Path(path)
+        self.description = read_model_description(str(self.path))
+        self.variables = {v.name: v for v in self.description.modelVariables}
+        self.name = instance_name or self.description.modelName
+        self._unzipdir = extract(str(self.path))
+        self.log: list[LogRecord] = []
+        self._callbacks = fmi2CallbackFunctions()
+        self._logger = fmi2CallbackLoggerTYPE(self._on_log)  # kept alive with the instance
+        self._callbacks.logger = self._logger
+        self._callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        self._callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        if addLoggerProxy is not None:
+            addLoggerProxy(byref(self._callbacks))
+        self.fmu = FMU2Slave(
+            guid=self.description.guid,
+            unzipDirectory=self._unzipdir,
+            modelIdentifier=self.description.coSimulation.modelIdentifier,
+            instanceName=self.name,
+        )
+        self._f = self.fmu._functions
+        self.fmu.instantiate(callbacks=self._callbacks, loggingOn=logging_on)
+        self.component = self.fmu.component
+        self.time = 0.0
+
+    # ---- plumbing ---------------------------------------------------------------------------
+
+    def _on_log(self, _env, _name, status, category, message):
+        self.log.append(LogRecord(status, (category or b"").decode(), (message or b"").decode(errors="replace")))
+
+    def _check(self, function: str, status: int) -> int:
+        if status > 1:
+            raise FmuError(self.name, function, status, self.log[-20:])
+        return status
+
+    def vr(self, name: str) -> int:
+        try:
+            return self.variables[name].valueReference
+        except KeyError:
+            raise KeyError(f"{self.description.modelName} has no variable {name!r}") from None
+
+    def port(self, *names: str) -> Port:
+        n = len(names)
+        return Port(names, (fmi2ValueReference * n)(*(self.vr(x) for x in names)), (fmi2Real * n)())
+
+    def read(self, port: Port) -> ctypes.Array:
+        self._check("fmi2GetReal", self._f["fmi2GetReal"](self.component, port.vrs, len(port), port.values))
+        return port.values
+
+    def write(self, port: Port, values) -> None:
+        port.values[:] = values
+        self._check("fmi2SetReal", self._f["fmi2SetReal"](self.component, port.vrs, len(port), port.values))
+
+    def do_step(self, t: float, h: float) -> None:
+        self._check("fmi2DoStep", self._f["fmi2DoStep"](self.component, t, h, 1))
+        self.time = t + h
+
+    # ---- by name ----------------------------------------------------------------------------
+
+    def set(self, **values) -> None:
+        """Sets variables by name; enumerations accept item names or integers."""
+        reals = {k: float(v) for k, v in values.items() if self.variables[k].type == "Real"}
+        ints = {k: self._enum_value(k, v) for k, v in values.items() if self.variables[k].type != "Real"}
+        if reals:
+            self.write(self.port(*reals), list(reals.values()))
+        if ints:
+            vrs = (fmi2ValueReference * len(ints))(*(self.vr(k) for k in ints))
+            vals = (fmi2Integer * len(ints))(*ints.values())
+            self._check("fmi2SetInteger", self._f["fmi2SetInteger"](self.component, vrs, len(ints), vals))
+
+    def _enum_value(self, name: str, value) -> int:
+        if isinstance(value, str):
+            items = self.variables[name].declaredType.items
+            for item in items:
+                if item.name == value:
+                    return int(item.value)
+            raise ValueError(f"{name}: {value!r} is not one of {[i.name for i in items]}")
+        return int(value)
+
+    def get(self, *names: str) -> dict[str, float]:
+        return dict(zip(names, self.read(self.port(*names))))
+
+    # ---- life cycle -------------------------------------------------------------------------
+
+    def initialize(self, start_time: float = 0.0, tolerance: float | None = None, **parameters) -> None:
+        """setupExperiment, enterInitializationMode, parameters, exitInitializationMode."""
+        f = self._f
+        self._check(
+            "fmi2SetupExperiment",
+            f["fmi2SetupExperiment"](self.component, tolerance is not None, tolerance or 0.0, start_time, 0, 0.0),
+        )
+        self._check("fmi2EnterInitializationMode", f["fmi2EnterInitializationMode"](self.component))
+        if parameters:
+            self.set(**parameters)
+        self._check("fmi2ExitInitializationMode", f["fmi2ExitInitializationMode"](self.component))
+        self.time = start_time
+
+    def reset(self) -> None:
+        self._check("fmi2Reset", self._f["fmi2Reset"](self.component))
+        self.log.clear()
+
+    def get_state(self) -> fmi2FMUstate:
+        state = fmi2FMUstate()
+        self._check("fmi2GetFMUstate", self._f["fmi2GetFMUstate"](self.component, byref(state)))
+        return state
+
+    def set_state(self, state: fmi2FMUstate, time: float) -> None:
+        self._check("fmi2SetFMUstate", self._f["fmi2SetFMUstate"](self.component, state))
+        self.time = time
+
+    def close(self) -> None:
+        if self.component is not None:
+            self._f["fmi2FreeInstance"](self.component)
+            self.component = None
+            self.fmu.freeLibrary()
+            shutil.rmtree(self._unzipdir, ignore_errors=True)
+
+    def __enter__(self) -> "Slave":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    def __del__(self):  # pragma: no cover - best effort at interpreter exit
+        try:
+            self.close()
+        except Exception:
+            pass
