@@ -68,8 +68,8 @@ impl Logger {
         self.instance_name.to_str().unwrap_or("?")
     }
 
-    /// fmi2SetDebugLogging: with no categories, all of them; unknown names are rejected before
-    /// anything changes.
+    /// fmi2SetDebugLogging: on with no categories enables all of them, on with categories only
+    /// those; unknown names are rejected before anything changes.
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&CStr]) -> Result<(), String> {
         let mut mask = 0;
         for name in categories {
@@ -84,22 +84,21 @@ impl Logger {
                 }
             }
         }
-        if categories.is_empty() {
-            self.logging_on = on;
-            self.enabled = Category::ALL.iter().fold(0, |m, c| m | c.bit());
-        } else if on {
-            self.logging_on = true;
-            self.enabled |= mask;
-        } else {
-            self.enabled &= !mask;
+        // FMI 2.0 §2.1.5: loggingOn switches debug logging; with categories, only those log.
+        self.logging_on = on;
+        if on {
+            self.enabled = if categories.is_empty() { Category::ALL.iter().fold(0, |m, c| m | c.bit()) } else { mask };
         }
         Ok(())
     }
 
     /// Whether a message of this category would reach the importer (errors always do).
     pub fn wants(&self, category: Category) -> bool {
-        self.callback.is_some()
-            && (category == Category::Error || (self.logging_on && self.enabled & category.bit() != 0))
+        self.callback.is_some() && self.enabled_for(category)
+    }
+
+    fn enabled_for(&self, category: Category) -> bool {
+        category == Category::Error || (self.logging_on && self.enabled & category.bit() != 0)
     }
 
     pub fn log(&self, category: Category, message: &str) {
@@ -107,15 +106,53 @@ impl Logger {
             return;
         }
         let Some(callback) = self.callback else { return };
-        // The message is the logger's printf format: '%' must be doubled, and it cannot hold NUL.
-        let escaped: String =
-            message.chars().filter(|&c| c != '\0').flat_map(|c| (c == '%').then_some('%').into_iter().chain([c])).collect();
-        let Ok(text) = CString::new(escaped) else { return };
+        let text = printf_safe(message);
         let name: *const c_char = self.instance_name.as_ptr();
         // SAFETY: `callback` is the logger the importer gave to fmi2Instantiate, called with the
         // signature of fmi2CallbackLogger; the environment is passed back untouched; the three
         // strings are NUL-terminated and owned by us until the call returns; the message has no
         // unescaped '%', so a printf-style logger reads no variadic argument.
         unsafe { callback(self.environment, name, category.status(), category.name().as_ptr(), text.as_ptr()) };
+    }
+}
+
+/// The message is the logger's printf format: '%' is doubled, and NUL (which C strings cannot
+/// hold) is dropped.
+fn printf_safe(message: &str) -> CString {
+    let escaped: String = message.chars().filter(|&c| c != '\0').flat_map(|c| (c == '%').then_some('%').into_iter().chain([c])).collect();
+    CString::new(escaped).expect("NUL was removed")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn logger(on: bool) -> Logger {
+        Logger::new(None, std::ptr::null_mut(), c"test".to_owned(), on)
+    }
+
+    #[test]
+    fn errors_are_always_enabled_debug_categories_follow_set_debug_logging() {
+        let mut l = logger(false);
+        assert!(l.enabled_for(Category::Error) && !l.enabled_for(Category::Calls));
+        l.set_debug_logging(true, &[]).unwrap();
+        assert!(l.enabled_for(Category::Calls) && l.enabled_for(Category::Warning));
+        l.set_debug_logging(true, &[c"logCalls"]).unwrap();
+        assert!(l.enabled_for(Category::Calls) && !l.enabled_for(Category::Warning), "only the listed ones");
+        l.set_debug_logging(false, &[]).unwrap();
+        assert!(!l.enabled_for(Category::Calls) && l.enabled_for(Category::Error));
+    }
+
+    #[test]
+    fn messages_are_safe_printf_formats() {
+        assert_eq!(printf_safe("100% of %s\0!").as_bytes(), b"100%% of %%s!");
+    }
+
+    #[test]
+    fn unknown_category_is_refused_and_changes_nothing() {
+        let mut l = logger(true);
+        let e = l.set_debug_logging(false, &[c"logCalls", c"logEverything"]).unwrap_err();
+        assert!(e.contains("logEverything") && e.contains("logStatusError"), "{e}");
+        assert!(l.enabled_for(Category::Calls));
     }
 }
