@@ -69,16 +69,10 @@ mod tests {
         check_table(&VARIABLES).unwrap();
     }
 
-    /// The committed `modelDescription/FlexibleJointController.xml` is what the code generates.
-    /// Regenerate it with `UPDATE_MODEL_DESCRIPTIONS=1 cargo test`.
+    /// The committed `modelDescription/` file is what the code generates (regenerate it with
+    /// `UPDATE_MODEL_DESCRIPTIONS=1 cargo test`).
     #[test]
     fn committed_model_description_is_current() {
-        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../modelDescription/FlexibleJointController.xml");
-        let generated = xml::model_description::<Controller>();
-        if std::env::var_os("UPDATE_MODEL_DESCRIPTIONS").is_some() {
-            std::fs::write(path, &generated).unwrap();
-        }
-        let committed = std::fs::read_to_string(path).unwrap_or_default();
-        assert!(committed == generated, "{path} is out of date: run UPDATE_MODEL_DESCRIPTIONS=1 cargo test");
+        xml::check_committed::<Controller>(concat!(env!("CARGO_MANIFEST_DIR"), "/..")).unwrap();
     }
 }

@@ -256,3 +256,18 @@ pub fn model_description<M: Model>() -> String {
     }
     render::<M>(&guid::<M>())
 }
+
+/// For each FMU crate's unit test: whether the committed `modelDescription/<NAME>.xml` under
+/// `workspace` is what the code generates. With `UPDATE_MODEL_DESCRIPTIONS` set in the
+/// environment, it writes the file first.
+pub fn check_committed<M: Model>(workspace: &str) -> Result<(), String> {
+    let path = std::path::Path::new(workspace).join("modelDescription").join(format!("{}.xml", M::NAME));
+    let generated = model_description::<M>();
+    if std::env::var_os("UPDATE_MODEL_DESCRIPTIONS").is_some() {
+        std::fs::write(&path, &generated).map_err(|e| format!("{}: {e}", path.display()))?;
+    }
+    match std::fs::read_to_string(&path) {
+        Ok(committed) if committed == generated => Ok(()),
+        _ => Err(format!("{} is out of date: run UPDATE_MODEL_DESCRIPTIONS=1 cargo test", path.display())),
+    }
+}

@@ -37,24 +37,17 @@ pub static VARIABLES: [Variable<Plant>; 18] = [
 #[cfg(test)]
 mod tests {
     use super::*;
-    use fmu_framework::{variables::check_table, xml, Model};
+    use fmu_framework::{variables::check_table, xml};
 
     #[test]
     fn table_is_well_formed() {
         check_table(&VARIABLES).unwrap();
     }
 
-    /// The committed `modelDescription/FlexibleJointPlant.xml` is what the code generates.
-    /// Regenerate it with `UPDATE_MODEL_DESCRIPTIONS=1 cargo test`.
+    /// The committed `modelDescription/` file is what the code generates (regenerate it with
+    /// `UPDATE_MODEL_DESCRIPTIONS=1 cargo test`).
     #[test]
     fn committed_model_description_is_current() {
-        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../modelDescription/FlexibleJointPlant.xml");
-        let generated = xml::model_description::<Plant>();
-        if std::env::var_os("UPDATE_MODEL_DESCRIPTIONS").is_some() {
-            std::fs::write(path, &generated).unwrap();
-        }
-        let committed = std::fs::read_to_string(path).unwrap_or_default();
-        assert!(committed == generated, "{path} is out of date: run UPDATE_MODEL_DESCRIPTIONS=1 cargo test");
-        assert_eq!(Plant::variables().len(), 18);
+        xml::check_committed::<Plant>(concat!(env!("CARGO_MANIFEST_DIR"), "/..")).unwrap();
     }
 }

@@ -1,0 +1,8 @@
+//! `FlexibleJointArm2Controller`: paper 2's variable-structure controller with fast-mode
+//! damping for a two-link arm with elastic joints, as an FMI 2.0 Co-Simulation FMU.
+#![allow(non_snake_case)] // the library is named after the model identifier
+
+pub mod model;
+pub mod variables;
+
+fmu_framework::export_fmu!(model::Arm2Controller);

@@ -1,0 +1,117 @@
+//! Integration of the 2-link elastic-joint arm between communication points.
+
+use arm_dynamics::ArmParams;
+use fmu_framework::ode::{Dop853, Tolerance};
+use fmu_framework::{DefaultExperiment, Experiment, Model, ModelError};
+use nalgebra::Vector2;
+
+#[derive(Clone, Debug)]
+pub struct Arm2 {
+    pub tau_m: [f64; 2],
+    /// [q1, q2, q1', q2', θ1, θ2, θ1', θ2']: the state and the outputs.
+    pub x: [f64; 8],
+    pub x_start: [f64; 8],
+    pub p: ArmParams,
+    tolerance: Option<Tolerance>,
+    integrator: Dop853,
+}
+
+impl Default for Arm2 {
+    fn default() -> Self {
+        Arm2 {
+            tau_m: [0.0; 2],
+            x: [0.0; 8],
+            x_start: [0.0; 8],
+            p: ArmParams::DEFAULT,
+            tolerance: None,
+            integrator: Dop853::default(),
+        }
+    }
+}
+
+impl Model for Arm2 {
+    const NAME: &'static str = "FlexibleJointArm2";
+    const DESCRIPTION: &'static str =
+        "Planar two-link arm in the vertical plane with elastic joints (Spong's model): link and rotor inertias, joint stiffnesses, gravity";
+    const DEFAULT_EXPERIMENT: DefaultExperiment =
+        DefaultExperiment { start_time: 0.0, stop_time: 2.0, tolerance: 1e-10, step_size: 1e-3 };
+
+    fn variables() -> &'static [fmu_framework::Variable<Self>] {
+        &crate::variables::VARIABLES
+    }
+
+    /// M(q) must be positive definite for every q: its determinant is concave in cos q2, so
+    /// checking cos q2 = ±1 suffices.
+    fn validate(&self) -> Result<(), ModelError> {
+        for q2 in [0.0, std::f64::consts::PI] {
+            let m = self.p.inertia(&Vector2::new(0.0, q2));
+            if !(m[(1, 1)] > 0.0 && m.determinant() > 0.0) {
+                return Err("the link inertia matrix is singular: give the links mass and inertia".into());
+            }
+        }
+        Ok(())
+    }
+
+    fn initialize(&mut self, experiment: &Experiment) -> Result<(), ModelError> {
+        self.x = self.x_start;
+        let rtol = experiment.tolerance.unwrap_or(Self::DEFAULT_EXPERIMENT.tolerance);
+        self.tolerance = Some(Tolerance { rtol, atol: rtol });
+        self.integrator = Dop853::default();
+        Ok(())
+    }
+
+    fn update_outputs(&mut self) {}
+
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), ModelError> {
+        let (p, u) = (self.p, Vector2::new(self.tau_m[0], self.tau_m[1]));
+        let tolerance = self.tolerance.ok_or("the arm was not initialized")?;
+        self.integrator.integrate(|_, y| p.derivatives(y, &u), t, &mut self.x, t + h, tolerance).map_err(ModelError)?;
+        Ok(())
+    }
+
+    fn save_internal(&self, out: &mut Vec<f64>) {
+        let tol = self.tolerance.unwrap_or(Tolerance { rtol: 0.0, atol: 0.0 });
+        out.extend([self.integrator.next_step, tol.rtol, tol.atol]);
+    }
+
+    fn restore_internal(&mut self, values: &[f64]) -> Result<(), ModelError> {
+        let &[next_step, rtol, atol] = values else {
+            return Err(format!("expected 3 internal values, found {}", values.len()).into());
+        };
+        if !(next_step.is_finite() && next_step >= 0.0 && rtol.is_finite() && atol.is_finite()) {
+            return Err("invalid integrator state".into());
+        }
+        self.integrator.next_step = next_step;
+        self.tolerance = (rtol > 0.0 && atol > 0.0).then_some(Tolerance { rtol, atol });
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use arm_dynamics::State;
+    use fmu_framework::instance::Core;
+
+    #[test]
+    fn free_motion_conserves_energy() {
+        let mut arm = Core::<Arm2>::fresh().model;
+        arm.x_start = [-1.0, 0.5, 0.0, 0.0, -0.98, 0.49, 0.0, 0.0];
+        arm.initialize(&Experiment { start_time: 0.0, tolerance: Some(1e-12) }).unwrap();
+        let e0 = arm.p.energy(&State::from_array(&arm.x));
+        for k in 0..2000 {
+            arm.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+        }
+        let e1 = arm.p.energy(&State::from_array(&arm.x));
+        assert!(((e1 - e0) / e0.abs()).abs() < 1e-9, "{e0} → {e1}");
+        assert!(arm.x.iter().all(|v| v.is_finite()));
+    }
+
+    #[test]
+    fn starts_hanging_at_rest() {
+        let mut arm = Core::<Arm2>::fresh().model;
+        arm.initialize(&Experiment { start_time: 0.0, tolerance: None }).unwrap();
+        arm.do_step(0.0, 0.1).unwrap();
+        assert!((arm.x[0] + std::f64::consts::FRAC_PI_2).abs() < 1e-12 && arm.x[1].abs() < 1e-12);
+    }
+}
