@@ -171,15 +171,16 @@ impl<M: Model> Instance<M> {
 
     // ---- variables -----------------------------------------------------------------------
 
-    fn row(&self, vr: u32, real: bool, function: &str) -> CallResult<&'static Variable<M>> {
+    fn lookup(&self, vr: u32, real: bool) -> Option<&'static Variable<M>> {
         let index = if real { &self.real_index } else { &self.integer_index };
-        match index.get(vr as usize).copied().flatten() {
-            Some(i) => Ok(&M::variables()[i as usize]),
-            None => {
-                let kind = if real { "Real" } else { "Integer" };
-                Err(format!("{function}: unknown value reference {vr} (no {kind} variable has it)"))
-            }
-        }
+        index.get(vr as usize).copied().flatten().map(|i| &M::variables()[i as usize])
+    }
+
+    fn row(&self, vr: u32, real: bool, function: &str) -> CallResult<&'static Variable<M>> {
+        self.lookup(vr, real).ok_or_else(|| {
+            let kind = if real { "Real" } else { "Integer" };
+            format!("{function}: unknown value reference {vr} (no {kind} variable has it)")
+        })
     }
 
     /// Brings outputs up to date before they are read.
@@ -200,11 +201,16 @@ impl<M: Model> Instance<M> {
         core.outputs_stale = false;
     }
 
+    // Each accessor resolves every value reference (and checks every value) before it touches
+    // anything, so a rejected call changes nothing; lookups are O(1) and allocate nothing.
+
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> CallResult {
-        let rows: Vec<_> = vrs.iter().map(|&vr| self.row(vr, true, "fmi2GetReal")).collect::<CallResult<_>>()?;
+        for &vr in vrs {
+            self.row(vr, true, "fmi2GetReal")?;
+        }
         self.refresh();
-        for (row, slot) in rows.iter().zip(out.iter_mut()) {
-            if let Access::Real { value, .. } = row.access {
+        for (&vr, slot) in vrs.iter().zip(out.iter_mut()) {
+            if let Some(Variable { access: Access::Real { value, .. }, .. }) = self.lookup(vr, true) {
                 *slot = *value(&mut self.core.model);
             }
         }
@@ -212,10 +218,12 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> CallResult {
-        let rows: Vec<_> = vrs.iter().map(|&vr| self.row(vr, false, "fmi2GetInteger")).collect::<CallResult<_>>()?;
+        for &vr in vrs {
+            self.row(vr, false, "fmi2GetInteger")?;
+        }
         self.refresh();
-        for (row, slot) in rows.iter().zip(out.iter_mut()) {
-            if let Access::Enumeration { value, .. } = row.access {
+        for (&vr, slot) in vrs.iter().zip(out.iter_mut()) {
+            if let Some(Variable { access: Access::Enumeration { value, .. }, .. }) = self.lookup(vr, false) {
                 *slot = *value(&mut self.core.model);
             }
         }
@@ -237,8 +245,6 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> CallResult {
-        // All values are checked before any is written: a rejected call changes nothing.
-        let mut rows = Vec::with_capacity(vrs.len());
         for (&vr, &x) in vrs.iter().zip(values) {
             let row = self.row(vr, true, "fmi2SetReal")?;
             self.check_settable(row, "fmi2SetReal")?;
@@ -247,19 +253,17 @@ impl<M: Model> Instance<M> {
                     return Err(format!("fmi2SetReal: {} = {why}", row.name));
                 }
             }
-            rows.push(row);
         }
-        for (row, &x) in rows.iter().zip(values) {
-            if let Access::Real { value, .. } = row.access {
+        for (&vr, &x) in vrs.iter().zip(values) {
+            if let Some(row @ Variable { access: Access::Real { value, .. }, .. }) = self.lookup(vr, true) {
                 *value(&mut self.core.model) = x;
+                self.note_change(row);
             }
-            self.note_change(row);
         }
         Ok(())
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
-        let mut rows = Vec::with_capacity(vrs.len());
         for (&vr, &x) in vrs.iter().zip(values) {
             let row = self.row(vr, false, "fmi2SetInteger")?;
             self.check_settable(row, "fmi2SetInteger")?;
@@ -275,13 +279,12 @@ impl<M: Model> Instance<M> {
                     ));
                 }
             }
-            rows.push(row);
         }
-        for (row, &x) in rows.iter().zip(values) {
-            if let Access::Enumeration { value, .. } = row.access {
+        for (&vr, &x) in vrs.iter().zip(values) {
+            if let Some(row @ Variable { access: Access::Enumeration { value, .. }, .. }) = self.lookup(vr, false) {
                 *value(&mut self.core.model) = x;
+                self.note_change(row);
             }
-            self.note_change(row);
         }
         Ok(())
     }
