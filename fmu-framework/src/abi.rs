@@ -47,10 +47,14 @@ unsafe fn component<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Instance<M
     if p.is_null() || !p.is_aligned() {
         return None;
     }
-    // SAFETY: by the precondition `p` points to a live `Component<M>` that only this call uses
-    // (FMI forbids concurrent calls on one instance).
-    let comp = unsafe { &mut *p };
-    (comp.tag == TAG).then_some(&mut comp.instance)
+    // SAFETY: by the precondition `p` points to a live `Component<M>`. The tag is read through
+    // the raw pointer first, so no reference to the whole is made before it is known to be one.
+    if unsafe { std::ptr::addr_of!((*p).tag).read() } != TAG {
+        return None;
+    }
+    // SAFETY: a live component (tag checked) that only this call uses: FMI forbids concurrent
+    // calls on one instance.
+    Some(unsafe { &mut (*p).instance })
 }
 
 /// Runs one FMI call on an instance: state check, panic guard, error logging.

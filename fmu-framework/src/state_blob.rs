@@ -156,10 +156,10 @@ pub fn decode<M: Model>(bytes: &[u8], guid: &str) -> Result<Core<M>, String> {
             return Err(format!("serialized state has vr {vr} where {} (vr {}) belongs", v.name, v.vr));
         }
         match (&v.access, kind) {
-            (Access::Real { value, .. }, 0) => {
+            (Access::Real { value, range, .. }, 0) => {
                 let x = r.f64()?;
-                if !x.is_finite() {
-                    return Err(format!("serialized state has a non-finite value for {}", v.name));
+                if let Some(why) = range.violation(x) {
+                    return Err(format!("serialized state has {} = {why}", v.name));
                 }
                 *value(&mut core.model) = x;
             }
@@ -182,6 +182,11 @@ pub fn decode<M: Model>(bytes: &[u8], guid: &str) -> Result<Core<M>, String> {
         return Err(format!("serialized state has {} unexpected trailing bytes", r.bytes.len()));
     }
     core.model.restore_internal(&internal).map_err(|e| format!("serialized state: {}", e.0))?;
+    // A state past initialization must describe a valid model (before it, the importer may
+    // still be setting parameters one by one).
+    if matches!(phase, Phase::StepComplete | Phase::Terminated) {
+        core.model.validate().map_err(|e| format!("serialized state: {}", e.0))?;
+    }
     Ok(core)
 }
 
