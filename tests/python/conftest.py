@@ -3,19 +3,24 @@
 The FMUs are build products: `scripts/build-fmus.sh` writes them to <repo>/dist/. The test
 command builds dist/ first, so a missing FMU is a failure (never a skip).
 
-Set FLEXIBLE_JOINT_PLANT_FMU=/path/to/FlexibleJointPlant.fmu to test another file.
+Set FLEXIBLE_JOINT_PLANT_FMU=/path/to/FlexibleJointPlant.fmu (FLEXIBLE_JOINT_CONTROLLER_FMU=
+/path/to/FlexibleJointController.fmu) to test another file.
 """
 
 from __future__ import annotations
 
 import os
 import pathlib
+import re
+import subprocess
+import sys
 
 import pytest
 
 REPO_ROOT = pathlib.Path(__file__).resolve().parents[2]
 DIST_DIR = REPO_ROOT / "dist"
 PLANT_FMU_NAME = "FlexibleJointPlant.fmu"
+CONTROLLER_FMU_NAME = "FlexibleJointController.fmu"
 
 # Lines collected by the `report` fixture, printed in the terminal summary (visible with -q).
 _REPORT_LINES: list[str] = []
@@ -86,6 +91,59 @@ def plant_unzip_dir(plant_fmu_path, tmp_path_factory) -> pathlib.Path:
     target = tmp_path_factory.mktemp("plant_fmu")
     fmpy.extract(str(plant_fmu_path), unzipdir=str(target))
     return target
+
+
+@pytest.fixture(scope="session")
+def controller_fmu_path() -> pathlib.Path:
+    """Path of the controller FMU; fails the test (not skip) when it is missing."""
+    path = _fmu_candidate("FLEXIBLE_JOINT_CONTROLLER_FMU", CONTROLLER_FMU_NAME)
+    if not path.is_file():
+        pytest.fail(missing_fmu_message(path, "FLEXIBLE_JOINT_CONTROLLER_FMU", CONTROLLER_FMU_NAME), pytrace=False)
+    return path
+
+
+@pytest.fixture(scope="session")
+def controller_model_description(controller_fmu_path):
+    import fmpy
+
+    return fmpy.read_model_description(str(controller_fmu_path), validate=False)
+
+
+@pytest.fixture(scope="session")
+def controller_vr(controller_model_description) -> dict[str, int]:
+    """Variable name -> value reference of the controller, read from modelDescription.xml."""
+    return {v.name: v.valueReference for v in controller_model_description.modelVariables}
+
+
+@pytest.fixture(scope="session")
+def fmutool_check():
+    """fmutool_check(path): runs `fmutool -input path -check` and fails on any reported problem.
+
+    Returns fmutool's output. Both of its checkers must have run and passed: the XSD schema
+    ("compliant with FMI-2.0") and the FMI semantic rules ("No semantic error").
+    """
+    candidates = [pathlib.Path(sys.executable).parent / "fmutool", REPO_ROOT / ".venv" / "bin" / "fmutool"]
+    exe = next((c for c in candidates if c.is_file()), None)
+    if exe is None:
+        pytest.fail(f"fmutool not found in {[str(c) for c in candidates]}; run scripts/setup-venv.sh", pytrace=False)
+
+    def check(path: pathlib.Path) -> str:
+        proc = subprocess.run(
+            [str(exe), "-input", str(path), "-check"],
+            stdout=subprocess.PIPE,
+            stderr=subprocess.STDOUT,
+            text=True,
+            timeout=300,
+        )
+        print(proc.stdout)
+        bad = [line for line in proc.stdout.splitlines() if re.match(r"\s*(ERROR|CRITICAL|FATAL)\b", line)]
+        assert proc.returncode == 0, f"fmutool -check exited {proc.returncode}:\n{proc.stdout}"
+        assert not bad, "fmutool -check reported:\n" + "\n".join(bad)
+        assert "compliant with FMI-2.0" in proc.stdout, proc.stdout
+        assert "No semantic error" in proc.stdout, proc.stdout
+        return proc.stdout
+
+    return check
 
 
 @pytest.fixture

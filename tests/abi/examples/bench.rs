@@ -1,0 +1,130 @@
+//! Cost of FMI calls through the C ABI, beside the accuracy the plant reaches.
+//!
+//! `cargo run --release -p abi-tests --example bench` (loads target/release libraries;
+//! build them first with scripts/build-fmus.sh or `cargo build --release`).
+//!
+//! Accuracy is measured against the closed-form solution of the linear plant (C = 0, no
+//! gravity) for a torque step from rest: with J = J_m + J_l and ω² = K(1/J_m + 1/J_l), the centre
+//! angle φ = τ t²/(2J) and the deflection δ = τ/(J_m ω²)·(1 − cos ωt) give
+//! θ_l = φ − (J_m/J)·δ and θ_m = φ + (J_l/J)·δ.
+#![allow(dead_code)] // the shared harness serves the tests too
+
+#[path = "../tests/common/mod.rs"]
+mod common;
+
+use std::time::Instant;
+
+use common::Fmu;
+
+const TAU: f64 = 0.1;
+
+fn exact(t: f64, jm: f64, jl: f64, k: f64) -> (f64, f64) {
+    let j = jm + jl;
+    let w2 = k * (1.0 / jm + 1.0 / jl);
+    let phi = TAU * t * t / (2.0 * j);
+    let delta = TAU / (jm * w2) * (1.0 - (w2.sqrt() * t).cos());
+    (phi - jm / j * delta, phi + jl / j * delta)
+}
+
+/// Median of `f` over `reps` runs, in nanoseconds per call for `calls` calls per run.
+fn median_ns(reps: usize, calls: usize, mut f: impl FnMut()) -> f64 {
+    let mut runs: Vec<f64> = (0..reps)
+        .map(|_| {
+            let t0 = Instant::now();
+            f();
+            t0.elapsed().as_secs_f64() * 1e9 / calls as f64
+        })
+        .collect();
+    runs.sort_by(f64::total_cmp);
+    runs[reps / 2]
+}
+
+fn plant_step_cost(h: f64, tolerance: Option<f64>) {
+    let plant = Fmu::load("FlexibleJointPlant");
+    let steps = (2.0 / h).round() as usize;
+    let (vr_l, vr_m) = (plant.vr("theta_l"), plant.vr("theta_m"));
+    let mut max_err = 0.0f64;
+    let ns = median_ns(7, steps, || {
+        let inst = plant.instantiate("bench");
+        inst.initialize(tolerance, &[("tau_m", TAU)]);
+        max_err = 0.0;
+        for k in 0..steps {
+            let t = k as f64 * h;
+            assert_eq!(inst.do_step(t, h), 0);
+            if k % 10 == 9 || k + 1 == steps {
+                let y = inst.get_real(&[vr_l, vr_m]).unwrap();
+                let (l, m) = exact(t + h, 0.00143, 0.00173, 10.658);
+                max_err = max_err.max((y[0] - l).abs()).max((y[1] - m).abs());
+            }
+        }
+    });
+    let tol = tolerance.map_or("default (1e-10)".to_string(), |t| format!("{t:e}"));
+    println!("plant fmi2DoStep  h = {h:<6} tol {tol:<16} {ns:8.0} ns/call   max angle error {max_err:.1e} rad over 2 s");
+}
+
+fn controller_costs() {
+    let ctrl = Fmu::load("FlexibleJointController");
+    let inputs: Vec<u32> = ["theta_ref", "omega_ref", "theta_l", "omega_l", "omega_m"].iter().map(|n| ctrl.vr(n)).collect();
+    let out = [ctrl.vr("tau_m")];
+    let inst = ctrl.instantiate("bench");
+    inst.initialize(None, &[]);
+    let n = 200_000;
+    let mut x = [1.0, 0.0, 0.0, 0.0, 0.0];
+    let set = median_ns(5, n, || {
+        for k in 0..n {
+            x[2] = k as f64 * 1e-6;
+            inst.set_real(&inputs, &x);
+        }
+    });
+    let mut value = [0.0];
+    let get = median_ns(5, n, || {
+        for _ in 0..n {
+            // SAFETY: a live instance, arrays of length 1.
+            unsafe { (inst.api().fmi2GetReal)(inst.c, out.as_ptr(), 1, value.as_mut_ptr()) };
+        }
+    });
+    let mut t = 0.0;
+    let step = median_ns(5, n, || {
+        for _ in 0..n {
+            inst.do_step(t, 1e-3);
+            t += 1e-3;
+        }
+    });
+    println!("controller fmi2SetReal (5 inputs) {set:6.0} ns   fmi2GetReal (tau_m, after a set) {get:6.0} ns   fmi2DoStep {step:6.0} ns");
+}
+
+/// A closed-loop step as the project's master makes it, entirely in Rust through the C ABI:
+/// the FMUs' share of a co-simulation step.
+fn closed_loop_cost() {
+    let (plant, ctrl) = (Fmu::load("FlexibleJointPlant"), Fmu::load("FlexibleJointController"));
+    let p_out: Vec<u32> = ["theta_l", "omega_l", "theta_m", "omega_m"].iter().map(|n| plant.vr(n)).collect();
+    let c_in: Vec<u32> = ["theta_ref", "omega_ref", "theta_l", "omega_l", "omega_m"].iter().map(|n| ctrl.vr(n)).collect();
+    let (c_out, p_in) = ([ctrl.vr("tau_m")], [plant.vr("tau_m")]);
+    let h = 1e-3;
+    let ns = median_ns(7, 2000, || {
+        let (p, c) = (plant.instantiate("plant"), ctrl.instantiate("controller"));
+        p.initialize(None, &[]);
+        c.initialize(None, &[]);
+        for k in 0..2000 {
+            let t = k as f64 * h;
+            let y = p.get_real(&p_out).unwrap();
+            c.set_real(&c_in, &[1.0, 0.0, y[0], y[1], y[3]]);
+            let u = c.get_real(&c_out).unwrap();
+            p.set_real(&p_in, &u);
+            p.do_step(t, h);
+            c.do_step(t, h);
+        }
+    });
+    println!("closed loop (NDC, 1 rad step), all six calls of one 1 ms step: {ns:.0} ns; a 2 s run: {:.2} ms", ns * 2000.0 / 1e6);
+}
+
+fn main() {
+    if std::env::var_os("FMU_LIB_DIR").is_none() {
+        std::env::set_var("FMU_LIB_DIR", common::workspace_root().join("target/release"));
+    }
+    for (h, tol) in [(1e-3, None), (1e-4, None), (1e-2, None), (1e-3, Some(1e-12)), (1e-3, Some(1e-8))] {
+        plant_step_cost(h, tol);
+    }
+    controller_costs();
+    closed_loop_cost();
+}
