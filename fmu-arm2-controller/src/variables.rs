@@ -51,21 +51,3 @@ pub static VARIABLES: [Variable<Arm2Controller>; 33] = [
     parameter(31, "g_hat", Tunable, Some(&ACCELERATION), 9.81, Range::ANY, |c| &mut c.nominal.g, "Nominal gravitational acceleration"),
     parameter(32, "l2_hat", Tunable, Some(&LENGTH), 0.4, Range::NON_NEGATIVE, |c| &mut c.nominal.l[1], "Nominal length of link 2 (does not enter the law)"),
 ];
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use fmu_framework::{variables::check_table, xml};
-
-    #[test]
-    fn table_is_well_formed() {
-        check_table(&VARIABLES).unwrap();
-    }
-
-    /// The committed `modelDescription/` file is what the code generates (regenerate it with
-    /// `UPDATE_MODEL_DESCRIPTIONS=1 cargo test`).
-    #[test]
-    fn committed_model_description_is_current() {
-        xml::check_committed::<Arm2Controller>(concat!(env!("CARGO_MANIFEST_DIR"), "/..")).unwrap();
-    }
-}

@@ -1,7 +1,7 @@
 //! Integration of the 2-link elastic-joint arm between communication points.
 
 use arm_dynamics::ArmParams;
-use fmu_framework::ode::{Dop853, Tolerance};
+use fmu_framework::ode::Solver;
 use fmu_framework::{DefaultExperiment, Experiment, Model, ModelError};
 use nalgebra::Vector2;
 
@@ -12,8 +12,7 @@ pub struct Arm2 {
     pub x: [f64; 8],
     pub x_start: [f64; 8],
     pub p: ArmParams,
-    tolerance: Option<Tolerance>,
-    integrator: Dop853,
+    solver: Solver,
 }
 
 impl Default for Arm2 {
@@ -23,8 +22,7 @@ impl Default for Arm2 {
             x: [0.0; 8],
             x_start: [0.0; 8],
             p: ArmParams::DEFAULT,
-            tolerance: None,
-            integrator: Dop853::default(),
+            solver: Solver::default(),
         }
     }
 }
@@ -54,9 +52,7 @@ impl Model for Arm2 {
 
     fn initialize(&mut self, experiment: &Experiment) -> Result<(), ModelError> {
         self.x = self.x_start;
-        let rtol = experiment.tolerance.unwrap_or(Self::DEFAULT_EXPERIMENT.tolerance);
-        self.tolerance = Some(Tolerance { rtol, atol: rtol });
-        self.integrator = Dop853::default();
+        self.solver = Solver::start(experiment, Self::DEFAULT_EXPERIMENT.tolerance);
         Ok(())
     }
 
@@ -64,25 +60,16 @@ impl Model for Arm2 {
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), ModelError> {
         let (p, u) = (self.p, Vector2::new(self.tau_m[0], self.tau_m[1]));
-        let tolerance = self.tolerance.ok_or("the arm was not initialized")?;
-        self.integrator.integrate(|_, y| p.derivatives(y, &u), t, &mut self.x, t + h, tolerance).map_err(ModelError)?;
+        self.solver.advance(|_, y| p.derivatives(y, &u), t, &mut self.x, h)?;
         Ok(())
     }
 
     fn save_internal(&self, out: &mut Vec<f64>) {
-        let tol = self.tolerance.unwrap_or(Tolerance { rtol: 0.0, atol: 0.0 });
-        out.extend([self.integrator.next_step, tol.rtol, tol.atol]);
+        self.solver.save(out);
     }
 
     fn restore_internal(&mut self, values: &[f64]) -> Result<(), ModelError> {
-        let &[next_step, rtol, atol] = values else {
-            return Err(format!("expected 3 internal values, found {}", values.len()).into());
-        };
-        if !(next_step.is_finite() && next_step >= 0.0 && rtol.is_finite() && atol.is_finite()) {
-            return Err("invalid integrator state".into());
-        }
-        self.integrator.next_step = next_step;
-        self.tolerance = (rtol > 0.0 && atol > 0.0).then_some(Tolerance { rtol, atol });
+        self.solver = Solver::restore(values)?;
         Ok(())
     }
 }

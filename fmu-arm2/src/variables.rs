@@ -41,21 +41,3 @@ pub static VARIABLES: [Variable<Arm2>; 31] = [
     parameter(29, "dtheta1_start", Fixed, Some(&ANGULAR_VELOCITY), 0.0, Range::ANY, |a| &mut a.x_start[6], "Initial theta1'"),
     parameter(30, "dtheta2_start", Fixed, Some(&ANGULAR_VELOCITY), 0.0, Range::ANY, |a| &mut a.x_start[7], "Initial theta2'"),
 ];
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use fmu_framework::{variables::check_table, xml};
-
-    #[test]
-    fn table_is_well_formed() {
-        check_table(&VARIABLES).unwrap();
-    }
-
-    /// The committed `modelDescription/` file is what the code generates (regenerate it with
-    /// `UPDATE_MODEL_DESCRIPTIONS=1 cargo test`).
-    #[test]
-    fn committed_model_description_is_current() {
-        xml::check_committed::<Arm2>(concat!(env!("CARGO_MANIFEST_DIR"), "/..")).unwrap();
-    }
-}

@@ -58,21 +58,3 @@ pub static VARIABLES: [Variable<Controller>; 25] = [
     parameter(21, "phi", Tunable, Some(&ANGULAR_VELOCITY), 0.0, Range::NON_NEGATIVE, |c| &mut c.smc.phi, "Boundary layer: sat(s/phi) replaces sgn(s); 0 is the pure switching law"),
     parameter(22, "K2", Tunable, Some(&ROTATIONAL_DAMPING), 0.1, Range::NON_NEGATIVE, |c| &mut c.smc.k2, "Fast-mode damping of the joint deflection rate, -K2 (omega_m - omega_l)"),
 ];
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use fmu_framework::{variables::check_table, xml};
-
-    #[test]
-    fn table_is_well_formed() {
-        check_table(&VARIABLES).unwrap();
-    }
-
-    /// The committed `modelDescription/` file is what the code generates (regenerate it with
-    /// `UPDATE_MODEL_DESCRIPTIONS=1 cargo test`).
-    #[test]
-    fn committed_model_description_is_current() {
-        xml::check_committed::<Controller>(concat!(env!("CARGO_MANIFEST_DIR"), "/..")).unwrap();
-    }
-}

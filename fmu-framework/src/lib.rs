@@ -22,9 +22,29 @@ pub use variables::{decl, quantities, units, Access, Causality, EnumType, Range,
 /// `fmi2Functions.h`, under its standard name) for one model type, plus
 /// `fmu_framework_model_description`, which returns the model description this binary was
 /// built with (the packaging tool writes it into the `.fmu`).
+///
+/// It also gives the FMU crate two unit tests: the variable table is well formed, and the
+/// committed `modelDescription/<NAME>.xml` is what the code generates (regenerate it with
+/// `UPDATE_MODEL_DESCRIPTIONS=1 cargo test`).
 #[macro_export]
 macro_rules! export_fmu {
     ($model:ty) => {
+        #[cfg(test)]
+        mod fmu_framework_checks {
+            #[allow(unused_imports)] // brings the path of `$model` into scope
+            use super::*;
+
+            #[test]
+            fn variable_table_is_well_formed() {
+                $crate::variables::check_table(<$model as $crate::Model>::variables()).unwrap();
+            }
+
+            #[test]
+            fn committed_model_description_is_current() {
+                $crate::xml::check_committed::<$model>(concat!(env!("CARGO_MANIFEST_DIR"), "/..")).unwrap();
+            }
+        }
+
         const _: () = {
             use ::std::ffi::c_char;
             use $crate::abi;

@@ -6,6 +6,8 @@
 //! Error norm and step-size rule as described there: a weighted RMS norm of the two estimates,
 //! step factor 0.9·err^(-1/8) bounded to [0.2, 10].
 
+use crate::model::{Experiment, ModelError};
+
 /// Accuracy asked of [`Dop853::integrate`]: per component, the local error is kept below
 /// `atol + rtol·|y|`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -27,6 +29,52 @@ pub struct Stats {
     pub accepted: u32,
     pub rejected: u32,
     pub evaluations: u32,
+}
+
+/// The integrator as a model holds it: the experiment's tolerance and the step-size memory,
+/// with their FMU-state form. Angles and velocities get the same bound, relative and absolute.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Solver {
+    tolerance: Option<Tolerance>,
+    method: Dop853,
+}
+
+impl Solver {
+    /// A solver for an experiment: its tolerance, or `default_rtol` when it gives none.
+    pub fn start(experiment: &Experiment, default_rtol: f64) -> Solver {
+        let rtol = experiment.tolerance.unwrap_or(default_rtol);
+        Solver { tolerance: Some(Tolerance { rtol, atol: rtol }), method: Dop853::default() }
+    }
+
+    /// Integrates `y' = f(t, y)` over [t, t + h].
+    pub fn advance<const N: usize>(
+        &mut self,
+        f: impl FnMut(f64, &[f64; N]) -> [f64; N],
+        t: f64,
+        y: &mut [f64; N],
+        h: f64,
+    ) -> Result<Stats, ModelError> {
+        let tolerance = self.tolerance.ok_or("the model was not initialized")?;
+        self.method.integrate(f, t, y, t + h, tolerance).map_err(ModelError)
+    }
+
+    /// Appends the three values of the FMU state: next step, rtol, atol (0, 0 before start).
+    pub fn save(&self, out: &mut Vec<f64>) {
+        let tol = self.tolerance.unwrap_or(Tolerance { rtol: 0.0, atol: 0.0 });
+        out.extend([self.method.next_step, tol.rtol, tol.atol]);
+    }
+
+    pub fn restore(values: &[f64]) -> Result<Solver, ModelError> {
+        let &[next_step, rtol, atol] = values else {
+            return Err(format!("expected 3 integrator values, found {}", values.len()).into());
+        };
+        let valid = |x: f64| x.is_finite() && x >= 0.0;
+        if !(valid(next_step) && valid(rtol) && valid(atol) && (rtol > 0.0) == (atol > 0.0)) {
+            return Err("invalid integrator state".into());
+        }
+        let tolerance = (rtol > 0.0).then_some(Tolerance { rtol, atol });
+        Ok(Solver { tolerance, method: Dop853 { next_step } })
+    }
 }
 
 /// Most attempts one call may make before it gives up (a step-size collapse).
@@ -175,6 +223,21 @@ mod tests {
         let stats = Dop853::default().integrate(|_, y| [y[0]], 0.0, &mut y, 10.0, TIGHT).unwrap();
         assert!(stats.accepted > 5);
         assert!(((y[0] - 10f64.exp()) / 10f64.exp()).abs() < 1e-10);
+    }
+
+    #[test]
+    fn solver_state_round_trip_and_rejection() {
+        let mut s = Solver::start(&Experiment { start_time: 0.0, tolerance: Some(1e-9) }, 1e-10);
+        let mut y = [1.0];
+        s.advance(|_, y| [-y[0]], 0.0, &mut y, 0.5).unwrap();
+        let mut v = Vec::new();
+        s.save(&mut v);
+        assert_eq!(Solver::restore(&v).unwrap(), s);
+        assert_eq!(Solver::restore(&[0.0, 0.0, 0.0]).unwrap(), Solver::default());
+        assert!(Solver::restore(&v[..2]).is_err());
+        assert!(Solver::restore(&[f64::NAN, 1e-9, 1e-9]).is_err());
+        assert!(Solver::restore(&[1e-3, 1e-9, 0.0]).is_err());
+        assert!(Solver::default().advance(|_, y| [y[0]], 0.0, &mut y, 1.0).is_err(), "not started");
     }
 
     #[test]

@@ -7,7 +7,7 @@
 //! J_m ω_m' = τ_m − K(θ_m − θ_l) − C(ω_m − ω_l)
 //! ```
 
-use fmu_framework::ode::{Dop853, Tolerance};
+use fmu_framework::ode::Solver;
 use fmu_framework::{DefaultExperiment, Experiment, Model, ModelError};
 
 /// Physical parameters (SI units).
@@ -68,16 +68,7 @@ pub struct Plant {
     pub p: Params,
     /// Initial state (θ_l, ω_l, θ_m, ω_m).
     pub x_start: [f64; 4],
-    tolerance: Option<Tolerance>,
-    integrator: Dop853,
-}
-
-impl Plant {
-    /// The integrator's tolerance for an experiment's relative tolerance `rtol`: the same
-    /// bound, absolute, for angles (rad) and velocities (rad/s).
-    pub fn tolerance_for(rtol: f64) -> Tolerance {
-        Tolerance { rtol, atol: rtol }
-    }
+    solver: Solver,
 }
 
 impl Model for Plant {
@@ -93,9 +84,7 @@ impl Model for Plant {
 
     fn initialize(&mut self, experiment: &Experiment) -> Result<(), ModelError> {
         self.x = self.x_start;
-        self.tolerance =
-            Some(Self::tolerance_for(experiment.tolerance.unwrap_or(Self::DEFAULT_EXPERIMENT.tolerance)));
-        self.integrator = Dop853::default();
+        self.solver = Solver::start(experiment, Self::DEFAULT_EXPERIMENT.tolerance);
         Ok(())
     }
 
@@ -105,28 +94,16 @@ impl Model for Plant {
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), ModelError> {
         let (p, tau_m, tau_l) = (self.p, self.tau_m, self.tau_l);
-        let tolerance = self.tolerance.ok_or("the plant was not initialized")?;
-        self.integrator
-            .integrate(|_, x| p.derivatives(x, tau_m, tau_l), t, &mut self.x, t + h, tolerance)
-            .map_err(ModelError)?;
+        self.solver.advance(|_, x| p.derivatives(x, tau_m, tau_l), t, &mut self.x, h)?;
         Ok(())
     }
 
     fn save_internal(&self, out: &mut Vec<f64>) {
-        let tol = self.tolerance.unwrap_or(Tolerance { rtol: 0.0, atol: 0.0 });
-        out.extend([self.integrator.next_step, tol.rtol, tol.atol]);
+        self.solver.save(out);
     }
 
     fn restore_internal(&mut self, values: &[f64]) -> Result<(), ModelError> {
-        let &[next_step, rtol, atol] = values else {
-            return Err(format!("expected 3 internal values, found {}", values.len()).into());
-        };
-        if !(next_step.is_finite() && next_step >= 0.0 && rtol.is_finite() && atol.is_finite()) {
-            return Err("invalid integrator state".into());
-        }
-        self.integrator.next_step = next_step;
-        // rtol = 0 encodes "not initialized yet".
-        self.tolerance = (rtol > 0.0 && atol > 0.0).then_some(Tolerance { rtol, atol });
+        self.solver = Solver::restore(values)?;
         Ok(())
     }
 }
@@ -225,9 +202,7 @@ mod tests {
         plant.save_internal(&mut v);
         let mut other = Plant::default();
         other.restore_internal(&v).unwrap();
-        assert_eq!(other.integrator, plant.integrator);
-        assert_eq!(other.tolerance, plant.tolerance);
+        assert_eq!(other.solver, plant.solver);
         assert!(other.restore_internal(&v[..2]).is_err());
-        assert!(other.restore_internal(&[f64::NAN, 1e-10, 1e-10]).is_err());
     }
 }

@@ -33,21 +33,3 @@ pub static VARIABLES: [Variable<Plant>; 18] = [
     parameter(16, "theta_m_start", Fixed, Some(&ANGLE), 0.0, Range::ANY, |m| &mut m.x_start[2], "Initial motor angle"),
     parameter(17, "omega_m_start", Fixed, Some(&ANGULAR_VELOCITY), 0.0, Range::ANY, |m| &mut m.x_start[3], "Initial motor angular velocity"),
 ];
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use fmu_framework::{variables::check_table, xml};
-
-    #[test]
-    fn table_is_well_formed() {
-        check_table(&VARIABLES).unwrap();
-    }
-
-    /// The committed `modelDescription/` file is what the code generates (regenerate it with
-    /// `UPDATE_MODEL_DESCRIPTIONS=1 cargo test`).
-    #[test]
-    fn committed_model_description_is_current() {
-        xml::check_committed::<Plant>(concat!(env!("CARGO_MANIFEST_DIR"), "/..")).unwrap();
-    }
-}
