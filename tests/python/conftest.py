@@ -163,3 +163,43 @@ def pytest_terminal_summary(terminalreporter, exitstatus, config):
         terminalreporter.section("measured numbers")
         for line in _REPORT_LINES:
             terminalreporter.write_line(line)
+
+
+# --------------------------------------------------------------------------- two-link arm FMUs
+# FLEXIBLE_JOINT_ARM2_FMU / FLEXIBLE_JOINT_ARM2_CONTROLLER_FMU override the dist/ paths.
+
+ARM2_FMU_NAME = "FlexibleJointArm2.fmu"
+ARM2_CONTROLLER_FMU_NAME = "FlexibleJointArm2Controller.fmu"
+
+
+def _required_fmu(env_var: str, file_name: str) -> pathlib.Path:
+    path = _fmu_candidate(env_var, file_name)
+    if not path.is_file():
+        pytest.fail(missing_fmu_message(path, env_var, file_name), pytrace=False)
+    return path
+
+
+@pytest.fixture(scope="session")
+def arm2_fmu_path() -> pathlib.Path:
+    """Path of FlexibleJointArm2.fmu; fails the test (not skip) when it is missing."""
+    return _required_fmu("FLEXIBLE_JOINT_ARM2_FMU", ARM2_FMU_NAME)
+
+
+@pytest.fixture(scope="session")
+def arm2_controller_fmu_path() -> pathlib.Path:
+    """Path of FlexibleJointArm2Controller.fmu; fails the test (not skip) when it is missing."""
+    return _required_fmu("FLEXIBLE_JOINT_ARM2_CONTROLLER_FMU", ARM2_CONTROLLER_FMU_NAME)
+
+
+@pytest.fixture(scope="session")
+def arm2_model_description(arm2_fmu_path):
+    import fmpy
+
+    return fmpy.read_model_description(str(arm2_fmu_path), validate=False)
+
+
+@pytest.fixture(scope="session")
+def arm2_controller_model_description(arm2_controller_fmu_path):
+    import fmpy
+
+    return fmpy.read_model_description(str(arm2_controller_fmu_path), validate=False)
