@@ -7,7 +7,9 @@ The ctypes functions that FMU2Slave loads are called directly with preallocated 
 from __future__ import annotations
 
 import ctypes
+import itertools
 import shutil
+import weakref
 from ctypes import byref
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -66,6 +68,26 @@ class Port:
         return len(self.names)
 
 
+_SLAVES: dict[int, "weakref.ref[Slave]"] = {}
+_NEXT_ID = itertools.count(1)
+
+
+def _register(slave: "Slave") -> int:
+    key = next(_NEXT_ID)
+    _SLAVES[key] = weakref.ref(slave)
+    return key
+
+
+def _route(env, _name, status, category, message) -> None:
+    ref = _SLAVES.get(env or 0)
+    slave = ref() if ref is not None else None
+    if slave is not None:
+        slave._on_log(status, category, message)
+
+
+_ROUTER = fmi2CallbackLoggerTYPE(_route)  # module-level: lives as long as any FMU can call it
+
+
 class Slave:
     """One instance of a Co-Simulation FMU, created once and reused."""
 
@@ -77,8 +99,13 @@ class Slave:
         self._unzipdir = extract(str(self.path))
         self.log: list[LogRecord] = []
         self._callbacks = fmi2CallbackFunctions()
-        self._logger = fmi2CallbackLoggerTYPE(self._on_log)  # kept alive with the instance
-        self._callbacks.logger = self._logger
+        # fmpy's native logger proxy keeps ONE Python logger per process (a static in its C
+        # library), so a logger per instance would route every FMU's messages to the instance
+        # created last. One process-wide logger dispatches on the componentEnvironment instead,
+        # which the FMU passes back untouched.
+        self._env_id = _register(self)
+        self._callbacks.logger = _ROUTER
+        self._callbacks.componentEnvironment = ctypes.c_void_p(self._env_id)
         self._callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
         self._callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
         if addLoggerProxy is not None:
@@ -96,7 +123,7 @@ class Slave:
 
     # ---- plumbing ---------------------------------------------------------------------------
 
-    def _on_log(self, _env, _name, status, category, message):
+    def _on_log(self, status, category, message):
         self.log.append(LogRecord(status, (category or b"").decode(), (message or b"").decode(errors="replace")))
 
     def _check(self, function: str, status: int) -> int:
@@ -179,12 +206,16 @@ class Slave:
         self._check("fmi2SetFMUstate", self._f["fmi2SetFMUstate"](self.component, state))
         self.time = time
 
+    def free_state(self, state: fmi2FMUstate) -> None:
+        self._check("fmi2FreeFMUstate", self._f["fmi2FreeFMUstate"](self.component, byref(state)))
+
     def close(self) -> None:
         if self.component is not None:
             self._f["fmi2FreeInstance"](self.component)
             self.component = None
             self.fmu.freeLibrary()
             shutil.rmtree(self._unzipdir, ignore_errors=True)
+            _SLAVES.pop(self._env_id, None)
 
     def __enter__(self) -> "Slave":
         return self

@@ -7,15 +7,32 @@ plant, then step both FMUs from t_k to t_k + h. The plant holds τ_m over the st
 
 from __future__ import annotations
 
+import ctypes
+from ctypes import CFUNCTYPE, c_double, c_int, c_size_t, c_void_p
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from .fmu import Slave
+from .fmu import FmuError, Slave
 
 ROOT = Path(__file__).resolve().parents[2]
 DIST = ROOT / "dist"
+
+_ROW = 8  # doubles per communication point in the hot loop's buffer
+
+# Prototypes taking plain integers (addresses) instead of fmpy's typed pointers: the same C
+# functions FMU2Slave loaded, but ctypes converts an int far faster than a ctypes array.
+_GET_SET = CFUNCTYPE(c_int, c_void_p, c_void_p, c_size_t, c_void_p)
+_DO_STEP = CFUNCTYPE(c_int, c_void_p, c_double, c_double, c_int)
+
+
+def _raw(slave: Slave, name: str):
+    cache = slave.__dict__.setdefault("_raw_functions", {})
+    if name not in cache:
+        proto = _DO_STEP if name == "fmi2DoStep" else _GET_SET
+        cache[name] = proto(ctypes.cast(getattr(slave.fmu.dll, name), c_void_p).value)
+    return cache[name]
 
 
 @dataclass
@@ -55,25 +72,35 @@ class ClosedLoop:
         self.plant = Slave(plant_fmu, "plant")
         self.controller = Slave(controller_fmu, "controller")
         self.reuse = reuse
-        self._plant_out = self.plant.port("theta_l", "omega_l", "theta_m", "omega_m")
-        self._ctrl_in = self.controller.port("theta_ref", "omega_ref", "theta_l", "omega_l", "omega_m")
-        self._ctrl_out = self.controller.port("tau_m")
-        self._plant_in = self.plant.port("tau_m")
+        # Value-reference arrays of the hot loop, in the order of a row (see simulate).
+        self._vrs = (
+            self.plant.port("theta_l", "omega_l", "omega_m", "theta_m").vrs,
+            self.controller.port("theta_ref", "omega_ref", "theta_l", "omega_l", "omega_m").vrs,
+            self.controller.port("tau_m").vrs,
+            self.plant.port("tau_m").vrs,
+        )
         self._fixed: tuple[dict, dict] | None = None
         self._states = None
+        self._initialized = False
         self.runs = 0
+        self.failed_at: float | None = None  # time of the FMI error that ended the last run, if any
 
     def configure(self, plant: dict | None = None, controller: dict | None = None, tolerance: float | None = None) -> None:
         """Parameters set at initialization: plant parameters, controller mode and others."""
         self._fixed = (dict(plant or {}), dict(controller or {}), tolerance)
+        if self._states is not None:
+            self.plant.free_state(self._states[0])
+            self.controller.free_state(self._states[1])
+            self._states = None
         self._initialize()
         self._states = (self.plant.get_state(), self.controller.get_state())
 
     def _initialize(self) -> None:
         plant, controller, tolerance = self._fixed
-        for slave in (self.plant, self.controller):
-            if slave.time != 0.0 or self.runs:
-                slave.reset()
+        if self._initialized:
+            self.plant.reset()
+            self.controller.reset()
+        self._initialized = True
         self.plant.initialize(tolerance=tolerance, **plant)
         self.controller.initialize(**controller)
 
@@ -92,37 +119,52 @@ class ClosedLoop:
         n = int(round(horizon / h))
         t = np.arange(n + 1) * h
         theta_ref, omega_ref = reference(t)
-        out = np.empty((n + 1, 4))
-        tau = np.empty(n + 1)
-        # The hot loop calls the FMUs' C functions directly with preallocated arrays; any
-        # status above fmi2Warning is turned into an FmuError carrying the FMU's log.
+        # One row per communication point, laid out so that each FMI call reads or writes a
+        # contiguous slice of it: [theta_ref, omega_ref | theta_l, omega_l, omega_m, theta_m | tau_m, -].
+        # The controller's inputs are row[0:5], the plant's outputs land in row[2:6], tau_m in row[6].
+        rows = np.zeros((n + 1, _ROW))
+        rows[:, 0], rows[:, 1] = theta_ref, omega_ref
+        self._run(rows, t.tolist(), n, h)
+        self.plant.time = self.controller.time = float(t[-1])
+        return Trajectory(t, theta_ref, omega_ref, rows[:, 2].copy(), rows[:, 3].copy(), rows[:, 5].copy(),
+                          rows[:, 4].copy(), rows[:, 6].copy())
+
+    def _run(self, rows: np.ndarray, times: list, n: int, h: float) -> None:
+        """The hot loop: the FMUs' C functions called with raw addresses into ``rows``.
+
+        Any status above fmi2Warning becomes an FmuError carrying that FMU's log; the time of the
+        communication point where it happened is kept in ``failed_at``.
+        """
         plant, ctrl = self.plant, self.controller
+        p_get, p_set, p_step = (_raw(plant, f) for f in ("fmi2GetReal", "fmi2SetReal", "fmi2DoStep"))
+        c_get, c_set, c_step = (_raw(ctrl, f) for f in ("fmi2GetReal", "fmi2SetReal", "fmi2DoStep"))
         pc, cc = plant.component, ctrl.component
-        p_get, p_set, p_step = (plant._f[f] for f in ("fmi2GetReal", "fmi2SetReal", "fmi2DoStep"))
-        c_get, c_set, c_step = (ctrl._f[f] for f in ("fmi2GetReal", "fmi2SetReal", "fmi2DoStep"))
-        p_out, c_in, c_out, p_in = self._plant_out, self._ctrl_in, self._ctrl_out, self._plant_in
-        y, x, u = p_out.values, c_in.values, c_out.values
-        for k in range(n + 1):
-            if (status := p_get(pc, p_out.vrs, 4, y)) > 1:
-                plant._check("fmi2GetReal", status)
-            out[k] = y
-            x[0], x[1], x[2], x[3], x[4] = theta_ref[k], omega_ref[k], y[0], y[1], y[3]
-            if (status := c_set(cc, c_in.vrs, 5, x)) > 1:
-                ctrl._check("fmi2SetReal", status)
-            if (status := c_get(cc, c_out.vrs, 1, u)) > 1:
-                ctrl._check("fmi2GetReal", status)
-            tau[k] = u[0]
-            if k == n:
-                break
-            if (status := p_set(pc, p_in.vrs, 1, u)) > 1:
-                plant._check("fmi2SetReal", status)
-            tk = t[k]
-            if (status := p_step(pc, tk, h, 1)) > 1:
-                plant._check("fmi2DoStep", status)
-            if (status := c_step(cc, tk, h, 1)) > 1:
-                ctrl._check("fmi2DoStep", status)
-        plant.time = ctrl.time = float(t[-1])
-        return Trajectory(t, theta_ref, omega_ref, out[:, 0], out[:, 1], out[:, 2], out[:, 3], tau)
+        p_out, c_in, c_out, p_in = (ctypes.addressof(a) for a in self._vrs)
+        stride = rows.strides[0]
+        row = rows.ctypes.data
+        self.failed_at = None
+        k = 0
+        try:
+            for k in range(n + 1):
+                if (status := p_get(pc, p_out, 4, row + 16)) > 1:
+                    plant._check("fmi2GetReal", status)
+                if (status := c_set(cc, c_in, 5, row)) > 1:
+                    ctrl._check("fmi2SetReal", status)
+                if (status := c_get(cc, c_out, 1, row + 48)) > 1:
+                    ctrl._check("fmi2GetReal", status)
+                if k == n:
+                    break
+                if (status := p_set(pc, p_in, 1, row + 48)) > 1:
+                    plant._check("fmi2SetReal", status)
+                tk = times[k]
+                if (status := p_step(pc, tk, h, 1)) > 1:
+                    plant._check("fmi2DoStep", status)
+                if (status := c_step(cc, tk, h, 1)) > 1:
+                    ctrl._check("fmi2DoStep", status)
+                row += stride
+        except FmuError:
+            self.failed_at = times[k]
+            raise
 
     def close(self) -> None:
         self.plant.close()

@@ -1,0 +1,149 @@
+"""PNG figures of the reproduction (matplotlib, Agg backend): paper 1's Figs. 5 and 6, costs, sweep."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from .paper import CONTROLLERS, LABEL, PAPER_TABLE
+
+
+def _pick(rows: list[dict], experiment: str, controller: str, gain_set: str) -> dict | None:
+    return next((r for r in rows if r["experiment"] == experiment and r["controller"] == controller
+                 and r["gain_set"] == gain_set), None)
+
+
+def write_figures(out: Path, results: list[dict], best_stable) -> list[str]:
+    """Writes the figures; `best_stable(rows, experiment, controller)` picks the tuned set to show."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    main = [r for r in results if r["row"]["group"] == "main"]
+    by_id = {r["row"]["id"]: r for r in main}
+    rows = [r["row"] for r in main]
+    written = []
+
+    def sets(kind):
+        chosen = []
+        for ctl in CONTROLLERS:
+            p = _pick(rows, kind, ctl, "paper")
+            if p:
+                chosen.append((f"{LABEL[ctl]}, {PAPER_TABLE[kind]}", by_id[p["id"]]))
+            b = best_stable(rows, kind, ctl)
+            if b:
+                chosen.append((f"{LABEL[ctl]}, tuned ({b['gain_set']})", by_id[b["id"]]))
+        return [(label, r) for label, r in chosen if r["columns"]]
+
+    styles = {"NDC": "-", "P-PI": "--"}
+    # Fig. 5: step response and Γ(e)
+    step = sets("step")
+    if step:
+        fig, (ax1, ax3, ax2) = plt.subplots(3, 1, figsize=(8, 10))
+        c0 = step[0][1]["columns"]
+        zoom = c0["t"] <= min(0.3, c0["t"][-1])
+        for ax, sel in ((ax1, slice(None)), (ax3, zoom)):
+            ax.plot(c0["t"][sel], c0["theta_ref"][sel], "k:", lw=1, label="reference")
+        for label, r in step:
+            c = r["columns"]
+            ax1.plot(c["t"], c["theta_l"], styles[label.split(",")[0]], lw=1.2, label=label)
+            sel = c["t"] <= c0["t"][zoom][-1]
+            ax3.plot(c["t"][sel], c["theta_l"][sel], styles[label.split(",")[0]], lw=1.2, label=label)
+            if "gamma" in c:
+                ax2.plot(c["t"], c["gamma"], lw=1.2, label=label)
+        ax1.set_ylabel("link angle θ_l [rad]")
+        ax1.set_title("Step response (cf. paper 1, Fig. 5a)")
+        ax1.legend(fontsize=8)
+        ax1.grid(alpha=0.3)
+        ax3.set_ylabel("link angle θ_l [rad]")
+        ax3.set_xlabel("time [s]")
+        ax3.set_title("The first 0.3 s")
+        ax3.grid(alpha=0.3)
+        ax2.set_ylabel("Γ(e) = 1 + tanh(−βe²)")
+        ax2.set_xlabel("time [s]")
+        ax2.set_title("Nonlinear damping function over time (cf. Fig. 5b)")
+        ax2.legend(fontsize=8)
+        ax2.grid(alpha=0.3)
+        fig.tight_layout()
+        fig.savefig(out / "fig5_step.png", dpi=110)
+        plt.close(fig)
+        written.append("fig5_step.png")
+    # Fig. 6: sine response and error
+    sine = sets("sine")
+    if sine:
+        fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(8, 7), sharex=True)
+        c0 = sine[0][1]["columns"]
+        ax1.plot(c0["t"], c0["theta_ref"], "k:", lw=1, label="reference")
+        for label, r in sine:
+            c = r["columns"]
+            ax1.plot(c["t"], c["theta_l"], styles[label.split(",")[0]], lw=1.2, label=label)
+            ax2.plot(c["t"], c["e"], styles[label.split(",")[0]], lw=1.2, label=label)
+        ax1.set_ylabel("link angle θ_l [rad]")
+        ax1.set_title("Sinusoidal response (cf. paper 1, Fig. 6a)")
+        ax1.legend(fontsize=8)
+        ax1.grid(alpha=0.3)
+        ax2.set_ylabel("error e = θ_ref − θ_l [rad]")
+        ax2.set_xlabel("time [s]")
+        ax2.set_title("Tracking error (cf. Fig. 6b)")
+        ax2.legend(fontsize=8)
+        ax2.grid(alpha=0.3)
+        fig.tight_layout()
+        fig.savefig(out / "fig6_sine.png", dpi=110)
+        plt.close(fig)
+        written.append("fig6_sine.png")
+    # cost versus evaluation
+    tuned = [r for r in main if r["tuning"]]
+    if tuned:
+        fig, axes = plt.subplots(2, 2, figsize=(10, 7))
+        for i, kind in enumerate(("step", "sine")):
+            for j, ctl in enumerate(CONTROLLERS):
+                ax = axes[i][j]
+                mine = [r for r in tuned if r["row"]["experiment"] == kind and r["row"]["controller"] == ctl]
+                tops = []
+                for r in mine:
+                    best = np.array(r["tuning"]["best_history"], dtype=float)
+                    ax.plot(np.arange(1, len(best) + 1), best, lw=1.2, label=r["row"]["gain_set"])
+                    feasible = best[best < 1e3 * max(best.min(), 1e-12)]
+                    tops.append(feasible[0] if feasible.size else best[-1])
+                lows = [np.min(r["tuning"]["best_history"]) for r in mine]
+                if lows:
+                    ax.set_ylim(0.9 * min(lows), 1.2 * max(tops))
+                ax.set_yscale("log")
+                ax.set_title(f"{LABEL[ctl]}, {kind}")
+                ax.set_xlabel("evaluation")
+                ax.set_ylabel("best SSE so far")
+                ax.grid(alpha=0.3, which="both")
+                ax.legend(fontsize=7)
+        fig.tight_layout()
+        fig.savefig(out / "cost_vs_evaluation.png", dpi=110)
+        plt.close(fig)
+        written.append("cost_vs_evaluation.png")
+    # damping sweep of the paper's gains
+    sweep = [r["row"] for r in results if r["row"]["group"] == "sweep-C"]
+    if sweep:
+        fig, axes = plt.subplots(1, 2, figsize=(10, 4))
+        for ax, kind, key, ylabel in ((axes[0], "step", "overshoot_pct", "overshoot [%]"),
+                                      (axes[1], "sine", "sse", "SSE")):
+            for ctl in CONTROLLERS:
+                pts = sorted((r["settings"]["C"], r[key], r["stable"]) for r in sweep
+                             if r["experiment"] == kind and r["controller"] == ctl and r[key] is not None)
+                if not pts:
+                    continue
+                cs = np.array([p[0] for p in pts])
+                vs = np.array([p[1] for p in pts])
+                line = ax.plot(cs, vs, "-", label=f"{LABEL[ctl]} ({PAPER_TABLE[kind]})")[0]
+                for c, v, st in pts:
+                    ax.plot(c, v, "o", color=line.get_color(), mfc=line.get_color() if st else "white")
+            ax.set_xscale("symlog", linthresh=1e-3)
+            ax.set_xlabel("shaft damping C [N·m·s/rad]")
+            ax.set_ylabel(ylabel)
+            ax.set_title(f"{kind}: paper's gains vs damping (filled = stable)")
+            ax.grid(alpha=0.3)
+            ax.legend(fontsize=8)
+        fig.tight_layout()
+        fig.savefig(out / "sweep_damping.png", dpi=110)
+        plt.close(fig)
+        written.append("sweep_damping.png")
+    return written
