@@ -179,7 +179,7 @@ def parser() -> argparse.ArgumentParser:
     b.add_argument("--h", type=float, default=1e-3)
     b.set_defaults(func=cmd_bench)
 
-    r = sub.add_parser("reproduce", help="reproduce paper 1 and write the report (defaults: the full run)")
+    r = sub.add_parser("reproduce", help="reproduce papers 1 and 2 and write the report (defaults: the full run)")
     r.add_argument("--out", help="output folder (default <repo>/results)")
     r.add_argument("--quick", action="store_true", help="reduced run (few evaluations, short horizons)")
     r.add_argument("--maxfev", type=int, help="evaluations per tuning (default 600)")
@@ -195,6 +195,8 @@ def parser() -> argparse.ArgumentParser:
     r.add_argument("--min-decay", type=float, help="stability margin σ of the stability-aware tunings, 1/s (default 0.1)")
     r.add_argument("--no-figures", dest="figures", action="store_const", const=False, help="skip the PNG figures")
     r.add_argument("--quiet", action="store_const", const=True, help="no progress lines")
+    r.add_argument("--sliding-study", dest="sliding_study", choices=["full", "quick", "off"],
+                   help="paper 2's sliding-mode study (default full; quick with --quick)")
     r.set_defaults(func=cmd_reproduce)
     return p
 

@@ -430,5 +430,5 @@ def _markdown(s, rows: list[dict], sweeps: dict, tunings: list[dict], timing: di
               f"- `trajectories/*.csv`: every simulated trajectory ({timing['csv_files']} files; t, references, "
               "plant states, τ_m, e, and Γ(e) for the NDC).",
               "- Figures: " + ", ".join(f"`{f}`" for f in timing["figures"]) + ".",
-              "", "Regenerate with `scripts/reproduce.sh` (or `python -m flexjoint reproduce --help` for the options).", ""]
+              "", "Regenerate with `scripts/run.sh` (or `python -m flexjoint reproduce --help` for the options).", ""]
     return "\n".join(parts)

@@ -146,12 +146,14 @@ class Settings:
     bench_reps: int = 30
     figures: bool = True
     quiet: bool = False
+    sliding_study: str = "full"  # paper 2's study (sliding_study.py): "full", "quick" or "off"
 
     @classmethod
     def quick(cls, **overrides) -> "Settings":
         """A reduced run for tests and CI: few evaluations, short horizons, small sweeps."""
         base = dict(maxfev=15, step_horizon=0.3, sine_horizon=0.5, long_factor=3.0, sweep_C=(0.0, 0.01),
-                    sweep_h=(1e-3, 5e-4), rest_h=(1e-3,), rest_horizon=1.0, bench_reps=3)
+                    sweep_h=(1e-3, 5e-4), rest_h=(1e-3,), rest_horizon=1.0, bench_reps=3,
+                    sliding_study="quick")
         return cls(**{**base, **overrides})
 
     def experiment(self, kind: str, **changes) -> Experiment:
@@ -237,9 +239,40 @@ def reproduce(s: Settings | None = None) -> dict:
     timing = {"benchmark": bench, "jobs_wall_s": t_jobs, "workers": s.workers,
               "cpu_count": os.cpu_count(), "maxfev": s.maxfev}
     write_report(s, results, timing, t0)
+    if s.sliding_study != "off":
+        _log(s, "[reproduce] paper 2: the sliding-mode study")
+        _append_sliding_study(s)
     timing["total_wall_s"] = time.perf_counter() - t0
     _log(s, f"[reproduce] done in {timing['total_wall_s']:.1f} s; report in {s.out}/report.md")
     return timing
+
+
+def _append_sliding_study(s: Settings) -> None:
+    """Runs paper 2's study into <out>/sliding_study and points report.md at it."""
+    from pathlib import Path
+
+    from .sliding_study import run
+
+    study = run(Path(s.out) / "sliding_study", quick=s.sliding_study == "quick")
+    f = study["findings"]
+    optional = "optional" if f["fast_mode_damping_optional"] else "**not** optional"
+    lines = [
+        "",
+        "## Paper 2: sliding-mode control and fast-mode damping",
+        "",
+        "The study of the variable-structure controller (2-link arm FlexibleJointArm2 and the single link's "
+        "SlidingMode) is in [sliding_study/sliding_study.md](sliding_study/sliding_study.md). In short: the pure "
+        "switching law chatters (high-frequency torque rms of the arm's worse joint "
+        + " and ".join(f"{x:.3g}" for x in f["arm_chattering_sgn"])
+        + f" N·m, without and with the model-based term; {f['link_chattering_sgn']:.3g} N·m on the single link) "
+        "where a wide enough boundary layer does not ("
+        + " and ".join(f"{x:.3g}" for x in f["arm_chattering_layer"])
+        + f"; {f['link_chattering_layer']:.3g} N·m); with the joints' finite stiffness the fast-mode damping K2 is "
+        f"{optional}: every K2 = 0 run diverged.",
+        "",
+    ]
+    with open(Path(s.out) / "report.md", "a", encoding="utf-8") as report:
+        report.write("\n".join(lines))
 
 
 __all__ = ["GAIN_SETS", "Job", "Settings", "evaluate", "jobs", "reproduce", "run_job", "PAPER_TABLE"]
