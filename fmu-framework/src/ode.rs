@@ -91,6 +91,7 @@ impl Dop853 {
         tol: Tolerance,
     ) -> Result<Stats, String> {
         let mut stats = Stats::default();
+        let mut diverging = false;
         let mut t = t0;
         let mut h = if self.next_step > 0.0 { self.next_step } else { t1 - t0 };
         let mut k = [[0.0; N]; 12];
@@ -136,6 +137,7 @@ impl Dop853 {
                 // A non-finite trial is treated as a rejection with the strongest reduction.
                 h = step * 0.2;
                 stats.rejected += 1;
+                diverging = true;
             } else if err <= 1.0 {
                 let factor = if err == 0.0 { 10.0 } else { (0.9 * err.powf(-1.0 / 8.0)).min(10.0) };
                 let suggestion = step * factor;
@@ -153,7 +155,12 @@ impl Dop853 {
                 stats.rejected += 1;
             }
             if h <= 16.0 * f64::EPSILON * t.abs().max(1e-3) {
-                return Err(format!("the step size collapsed to {h:e} at t = {t} (the solution is not smooth)"));
+                let largest = y.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                return Err(if diverging || largest > 1e100 {
+                    format!("the solution diverges at t = {t} (largest state magnitude {largest:e}): the system is unstable")
+                } else {
+                    format!("the step size collapsed to {h:e} at t = {t} (the solution is not smooth)")
+                });
             }
         }
         self.next_step = h;
@@ -245,6 +252,11 @@ mod tests {
         // y' = y², y(0) = 1 leaves every bound at t = 1.
         let mut y = [1.0];
         let r = Dop853::default().integrate(|_, y| [y[0] * y[0]], 0.0, &mut y, 2.0, TIGHT);
-        assert!(r.is_err());
+        let e = r.unwrap_err();
+        assert!(e.contains("collapsed"), "{e}");
+        // An unstable linear system overflows instead: reported as divergence.
+        let mut y = [1.0];
+        let e = Dop853::default().integrate(|_, y| [50.0 * y[0]], 0.0, &mut y, 20.0, TIGHT).unwrap_err();
+        assert!(e.contains("diverges"), "{e}");
     }
 }
