@@ -78,7 +78,9 @@ unsafe fn with_status<M: Model>(
     }));
     let message = match outcome {
         Ok(Ok(status)) => return status,
-        Ok(Err(message)) => message,
+        // Argument checks word their message without the function; every message names it.
+        Ok(Err(message)) if message.starts_with(name) => message,
+        Ok(Err(message)) => format!("{name}: {message}"),
         Err(payload) => format!("{name}: internal error (caught panic: {})", panic_text(payload.as_ref())),
     };
     // Logging is itself guarded: a panic here (it should not happen) must not unwind into C.
@@ -446,6 +448,7 @@ pub unsafe fn get_status<M: Model, T>(
     unsafe {
         with_status::<M>(c, Call::GetStatus, name, |inst| {
             let kind_text = kind_name(kind).map_err(|e| format!("{name}: {e}"))?;
+            check_array(value.cast_const(), 1, "value")?;
             match answer(kind, inst) {
                 Some(v) => write(value, v, "value").map(|()| fmi2OK),
                 None => {
@@ -494,7 +497,7 @@ pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstat
 pub unsafe fn serialized_fmu_state_size<M: Model>(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
     unsafe {
         with::<M>(c, Call::FmuState, "fmi2SerializedFMUstateSize", |inst| {
-            let bytes = inst.serialize_fmu_state(state as usize)?;
+            let bytes = inst.serialize_fmu_state(state as usize, "fmi2SerializedFMUstateSize")?;
             write(size, bytes.len(), "size")
         })
     }
@@ -510,7 +513,7 @@ pub unsafe fn serialize_fmu_state<M: Model>(
 ) -> fmi2Status {
     unsafe {
         with::<M>(c, Call::FmuState, "fmi2SerializeFMUstate", |inst| {
-            let bytes = inst.serialize_fmu_state(state as usize)?;
+            let bytes = inst.serialize_fmu_state(state as usize, "fmi2SerializeFMUstate")?;
             if size < bytes.len() {
                 return Err(format!("fmi2SerializeFMUstate: buffer of {size} bytes is smaller than the state ({})", bytes.len()));
             }

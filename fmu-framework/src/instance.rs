@@ -153,7 +153,8 @@ impl<M: Model> Instance<M> {
         core.model.update_outputs();
         core.outputs_stale = false;
         core.parameters_changed = false;
-        core.phase = Phase::StepComplete;
+        self.check_outputs("fmi2ExitInitializationMode")?;
+        self.core.phase = Phase::StepComplete;
         Ok(())
     }
 
@@ -183,11 +184,13 @@ impl<M: Model> Instance<M> {
         })
     }
 
-    /// Brings outputs up to date before they are read.
-    fn refresh(&mut self) {
+    /// Brings outputs up to date before they are read. Inputs and parameters each inside their
+    /// ranges can still combine into a non-finite output (a huge reference, say): that is an
+    /// error, not a value to hand out.
+    fn refresh(&mut self, function: &str) -> CallResult {
         let core = &mut self.core;
         if !core.outputs_stale {
-            return;
+            return Ok(());
         }
         if core.phase == Phase::InitializationMode {
             // Outputs are "calculated" from parameters and inputs during initialization; if the
@@ -198,7 +201,25 @@ impl<M: Model> Instance<M> {
         } else {
             core.model.update_outputs();
         }
-        core.outputs_stale = false;
+        // Outputs that fail the check stay stale, so that every later read fails too.
+        self.check_outputs(function)?;
+        self.core.outputs_stale = false;
+        Ok(())
+    }
+
+    fn check_outputs(&mut self, function: &str) -> CallResult {
+        for v in M::variables().iter().filter(|v| v.causality == Causality::Output) {
+            if let Access::Real { value, .. } = v.access {
+                let x = *value(&mut self.core.model);
+                if !x.is_finite() {
+                    return Err(format!(
+                        "{function}: output {} = {x} is not finite (the inputs or parameters are beyond the model's range)",
+                        v.name
+                    ));
+                }
+            }
+        }
+        Ok(())
     }
 
     // Each accessor resolves every value reference (and checks every value) before it touches
@@ -208,7 +229,9 @@ impl<M: Model> Instance<M> {
         for &vr in vrs {
             self.row(vr, true, "fmi2GetReal")?;
         }
-        self.refresh();
+        if !vrs.is_empty() {
+            self.refresh("fmi2GetReal")?;
+        }
         for (&vr, slot) in vrs.iter().zip(out.iter_mut()) {
             if let Some(Variable { access: Access::Real { value, .. }, .. }) = self.lookup(vr, true) {
                 *slot = *value(&mut self.core.model);
@@ -221,7 +244,9 @@ impl<M: Model> Instance<M> {
         for &vr in vrs {
             self.row(vr, false, "fmi2GetInteger")?;
         }
-        self.refresh();
+        if !vrs.is_empty() {
+            self.refresh("fmi2GetInteger")?;
+        }
         for (&vr, slot) in vrs.iter().zip(out.iter_mut()) {
             if let Some(Variable { access: Access::Enumeration { value, .. }, .. }) = self.lookup(vr, false) {
                 *slot = *value(&mut self.core.model);
@@ -369,9 +394,9 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    pub fn serialize_fmu_state(&self, address: usize) -> CallResult<Vec<u8>> {
-        let snapshot = self.snapshot(address, "fmi2SerializeFMUstate")?;
-        Ok(state_blob::encode(snapshot, self.guid))
+    pub fn serialize_fmu_state(&self, address: usize, function: &str) -> CallResult<Vec<u8>> {
+        let snapshot = self.snapshot(address, function)?;
+        state_blob::encode(snapshot, self.guid).map_err(|e| format!("{function}: {e}"))
     }
 
     /// fmi2DeSerializeFMUstate: `existing`, if one of ours, is overwritten; otherwise a new

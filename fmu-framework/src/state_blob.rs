@@ -19,12 +19,28 @@
 use crate::instance::Core;
 use crate::model::{Experiment, Model};
 use crate::state_machine::Phase;
-use crate::variables::Access;
+use crate::variables::{Access, Variable};
 
 pub const MAGIC: &[u8; 8] = b"FMU2STAT";
 pub const FORMAT_VERSION: u16 = 1;
 
-pub fn encode<M: Model>(core: &Core<M>, guid: &str) -> Vec<u8> {
+/// Why a variable's value cannot be part of a state, if it cannot: the rule that both
+/// [`encode`] and [`decode`] apply, so that every blob this FMU writes it can also read. Every
+/// value must be inside its range, outputs finite (an output may be a state of the model).
+/// Only an instance that is already in error can hold a non-finite output (fmi2GetReal refuses
+/// it); its state is then refused by fmi2SerializeFMUstate, with the reason.
+fn unfit<M>(v: &Variable<M>, model: &mut M) -> Option<String> {
+    match &v.access {
+        Access::Real { value, range, .. } => range.violation(*value(model)).map(|why| format!("{} = {why}", v.name)),
+        Access::Enumeration { value, ty, .. } => {
+            let x = *value(model);
+            (!ty.contains(x)).then(|| format!("{} = {x} is not an item of {}", v.name, ty.name))
+        }
+    }
+}
+
+/// The state as bytes; refused if a value could not be read back (a non-finite output, say).
+pub fn encode<M: Model>(core: &Core<M>, guid: &str) -> Result<Vec<u8>, String> {
     let mut b = Vec::with_capacity(256);
     b.extend_from_slice(MAGIC);
     b.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
@@ -41,6 +57,9 @@ pub fn encode<M: Model>(core: &Core<M>, guid: &str) -> Vec<u8> {
     let table = M::variables();
     b.extend_from_slice(&(table.len() as u32).to_le_bytes());
     for v in table {
+        if let Some(why) = unfit(v, &mut model) {
+            return Err(format!("the state cannot be serialized: {why}"));
+        }
         b.extend_from_slice(&v.vr.to_le_bytes());
         match &v.access {
             Access::Real { value, .. } => {
@@ -61,7 +80,7 @@ pub fn encode<M: Model>(core: &Core<M>, guid: &str) -> Vec<u8> {
     }
     let crc = crc32(&b);
     b.extend_from_slice(&crc.to_le_bytes());
-    b
+    Ok(b)
 }
 
 struct Reader<'a> {
@@ -156,21 +175,12 @@ pub fn decode<M: Model>(bytes: &[u8], guid: &str) -> Result<Core<M>, String> {
             return Err(format!("serialized state has vr {vr} where {} (vr {}) belongs", v.name, v.vr));
         }
         match (&v.access, kind) {
-            (Access::Real { value, range, .. }, 0) => {
-                let x = r.f64()?;
-                if let Some(why) = range.violation(x) {
-                    return Err(format!("serialized state has {} = {why}", v.name));
-                }
-                *value(&mut core.model) = x;
-            }
-            (Access::Enumeration { value, ty, .. }, 1) => {
-                let x = r.i32()?;
-                if !ty.contains(x) {
-                    return Err(format!("serialized state has {x} for {}, not an item of {}", v.name, ty.name));
-                }
-                *value(&mut core.model) = x;
-            }
+            (Access::Real { value, .. }, 0) => *value(&mut core.model) = r.f64()?,
+            (Access::Enumeration { value, .. }, 1) => *value(&mut core.model) = r.i32()?,
             _ => return Err(format!("serialized state has the wrong type for {}", v.name)),
+        }
+        if let Some(why) = unfit(v, &mut core.model) {
+            return Err(format!("serialized state has {why}"));
         }
     }
     let n_internal = r.u32()? as usize;

@@ -9,9 +9,11 @@
 
 use std::collections::HashMap;
 use std::env;
-use std::ffi::{c_char, CStr, CString};
+use std::alloc::Layout;
+use std::ffi::{c_char, c_void, CStr, CString};
 use std::path::{Path, PathBuf};
 use std::process::Command;
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex, OnceLock};
 use std::time::SystemTime;
 
@@ -20,6 +22,11 @@ use libloading::Library;
 use quick_xml::events::{BytesStart, Event};
 
 pub const PLANT: &str = "FlexibleJointPlant";
+pub const CONTROLLER: &str = "FlexibleJointController";
+pub const ARM2: &str = "FlexibleJointArm2";
+pub const ARM2_CONTROLLER: &str = "FlexibleJointArm2Controller";
+/// Every FMU of the workspace.
+pub const MODELS: [&str; 4] = [PLANT, CONTROLLER, ARM2, ARM2_CONTROLLER];
 
 // ---- the C API, typed with the framework's own C types ----------------------------------
 
@@ -156,8 +163,9 @@ fn modified(path: &Path) -> Option<SystemTime> {
 }
 
 /// Where the library of `model` is: `$FMU_LIB_DIR` if set (used as is, never built); else
-/// `target/debug`, then `target/release`, skipping a library older than the sources of its
-/// crate and of the framework. If none is usable, `cargo build -p <package>` makes the debug one.
+/// `target/debug`, then `target/release` (the other way round in a release build of the tests),
+/// skipping a library older than the sources of its crate and of the framework. If none is
+/// usable, `cargo build -p <package>` (with `--release` in a release build) makes one.
 /// Call under the lock of [`Fmu::load`], so that a process builds each library at most once.
 fn locate_or_build(model: &str) -> PathBuf {
     let file = library_file_name(model);
@@ -168,18 +176,20 @@ fn locate_or_build(model: &str) -> PathBuf {
     }
     let (package, package_dir) = package_of(model);
     let sources = newest_source(&[package_dir, workspace_root().join("fmu-framework")]);
-    let candidates = ["debug", "release"].map(|profile| target_dir().join(profile).join(&file));
+    // The profile of this test build first: `cargo test --release` measures release FMUs.
+    let profiles = if cfg!(debug_assertions) { ["debug", "release"] } else { ["release", "debug"] };
+    let candidates = profiles.map(|profile| target_dir().join(profile).join(&file));
     if let Some(path) = candidates.iter().find(|p| modified(p).is_some_and(|t| t >= sources)) {
         return path.clone();
     }
     let cargo = env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
-    eprintln!("abi-tests: {file} is missing or older than its sources; running cargo build -p {package}");
-    let status = Command::new(cargo)
-        .args(["build", "-p", &package])
-        .current_dir(workspace_root())
-        .status()
-        .expect("cannot run cargo");
-    assert!(status.success(), "cargo build -p {package} failed");
+    let mut args = vec!["build", "-p", &package];
+    if profiles[0] == "release" {
+        args.push("--release");
+    }
+    eprintln!("abi-tests: {file} is missing or older than its sources; running cargo {}", args.join(" "));
+    let status = Command::new(cargo).args(&args).current_dir(workspace_root()).status().expect("cannot run cargo");
+    assert!(status.success(), "cargo {} failed", args.join(" "));
     assert!(candidates[0].is_file(), "cargo build -p {package} did not produce {}", candidates[0].display());
     candidates[0].clone()
 }
@@ -194,6 +204,22 @@ pub struct ScalarVariable {
     pub variability: String,
     /// The `start` attribute of its type element, if any.
     pub start: Option<f64>,
+    /// The type element: "Real", "Integer", "Enumeration", "Boolean" or "String".
+    pub kind: String,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    /// For an Enumeration: the number of items of its declared type (values 1..=items).
+    pub items: usize,
+}
+
+impl ScalarVariable {
+    pub fn is_real(&self) -> bool {
+        self.kind == "Real"
+    }
+    /// Accessed with fmi2GetInteger/fmi2SetInteger (FMI 2.0: Integer and Enumeration).
+    pub fn is_integer(&self) -> bool {
+        self.kind == "Integer" || self.kind == "Enumeration"
+    }
 }
 
 fn attribute(e: &BytesStart, name: &str) -> Option<String> {
@@ -205,26 +231,46 @@ struct Description {
     guid: String,
     variables: Vec<ScalarVariable>,
     log_categories: Vec<String>,
+    step_size: f64,
 }
 
 fn parse_description(xml: &str) -> Description {
     let mut reader = quick_xml::Reader::from_str(xml);
-    let mut d = Description { guid: String::new(), variables: Vec::new(), log_categories: Vec::new() };
+    let mut d = Description { guid: String::new(), variables: Vec::new(), log_categories: Vec::new(), step_size: 0.0 };
+    // Item counts of the enumeration SimpleTypes, by type name.
+    let mut enumerations: HashMap<String, usize> = HashMap::new();
+    let mut simple_type = String::new();
+    let number = |e: &BytesStart, name| attribute(e, name).map(|s| s.parse::<f64>().expect("numeric attribute"));
     loop {
         match reader.read_event().expect("well-formed model description") {
             Event::Start(e) | Event::Empty(e) => match e.name().as_ref() {
                 "fmiModelDescription" => d.guid = attribute(&e, "guid").expect("guid"),
+                "DefaultExperiment" => d.step_size = number(&e, "stepSize").expect("stepSize"),
                 "Category" => d.log_categories.push(attribute(&e, "name").expect("category name")),
+                "SimpleType" => simple_type = attribute(&e, "name").expect("SimpleType name"),
+                "Item" => *enumerations.entry(simple_type.clone()).or_default() += 1,
                 "ScalarVariable" => d.variables.push(ScalarVariable {
                     name: attribute(&e, "name").expect("name"),
                     vr: attribute(&e, "valueReference").expect("valueReference").parse().expect("vr"),
                     causality: attribute(&e, "causality").unwrap_or_else(|| "local".into()),
                     variability: attribute(&e, "variability").unwrap_or_else(|| "continuous".into()),
                     start: None,
+                    kind: String::new(),
+                    min: None,
+                    max: None,
+                    items: 0,
                 }),
-                "Real" | "Integer" | "Enumeration" => {
-                    if let (Some(v), Some(start)) = (d.variables.last_mut(), attribute(&e, "start")) {
-                        v.start.get_or_insert(start.parse().expect("numeric start"));
+                kind @ ("Real" | "Integer" | "Enumeration" | "Boolean" | "String") => {
+                    // Inside TypeDefinitions no variable exists yet; in ModelVariables the first
+                    // type element after a ScalarVariable is its type.
+                    if let Some(v) = d.variables.last_mut().filter(|v| v.kind.is_empty()) {
+                        v.kind = kind.to_string();
+                        v.start = number(&e, "start");
+                        v.min = number(&e, "min");
+                        v.max = number(&e, "max");
+                        if let Some(ty) = attribute(&e, "declaredType") {
+                            v.items = enumerations.get(&ty).copied().unwrap_or(0);
+                        }
                     }
                 }
                 _ => {}
@@ -246,6 +292,8 @@ pub struct Fmu {
     pub guid: String,
     pub variables: Vec<ScalarVariable>,
     pub log_categories: Vec<String>,
+    /// `DefaultExperiment stepSize`.
+    pub step_size: f64,
     pub api: Api,
     _library: Library,
 }
@@ -253,9 +301,11 @@ pub struct Fmu {
 impl Fmu {
     /// Loads (building first if needed) the library of `model`, once per process.
     pub fn load(model: &str) -> &'static Fmu {
-        static LOADED: OnceLock<Mutex<HashMap<String, &'static Fmu>>> = OnceLock::new();
+        // A Vec, not a HashMap: valgrind sees the leaked `Fmu`s as still reachable through it
+        // (a hash table points into the middle of its allocation: "possibly lost").
+        static LOADED: OnceLock<Mutex<Vec<&'static Fmu>>> = OnceLock::new();
         let mut loaded = LOADED.get_or_init(Default::default).lock().unwrap_or_else(|e| e.into_inner());
-        if let Some(fmu) = loaded.get(model) {
+        if let Some(fmu) = loaded.iter().find(|f| f.model == model) {
             return fmu;
         }
         let path = locate_or_build(model);
@@ -281,10 +331,11 @@ impl Fmu {
             guid: d.guid,
             variables: d.variables,
             log_categories: d.log_categories,
+            step_size: d.step_size,
             api,
             _library: library,
         }));
-        loaded.insert(model.to_string(), fmu);
+        loaded.push(fmu);
         fmu
     }
 
@@ -305,6 +356,43 @@ impl Fmu {
         self.with_causality("output").iter().map(|v| v.vr).collect()
     }
 
+    /// The Real inputs, in the order of the model description.
+    pub fn real_inputs(&self) -> Vec<&ScalarVariable> {
+        self.variables.iter().filter(|v| v.causality == "input" && v.is_real()).collect()
+    }
+
+    /// One variable of each role, chosen from the model description, so that a test can be
+    /// written once for every model.
+    pub fn roles(&'static self) -> Roles {
+        let first = |f: &dyn Fn(&ScalarVariable) -> bool| self.variables.iter().find(|v| f(v));
+        let parameter = |variability: &str| {
+            first(&|v| v.causality == "parameter" && v.variability == variability && v.is_real())
+        };
+        let integer_vrs: Vec<u32> = self.variables.iter().filter(|v| v.is_integer()).map(|v| v.vr).collect();
+        let roles = Roles {
+            input: first(&|v| v.causality == "input" && v.is_real()).expect("a Real input"),
+            output: first(&|v| v.causality == "output" && v.is_real()).expect("a Real output"),
+            tunable: parameter("tunable"),
+            fixed: parameter("fixed"),
+            enumeration: first(&|v| v.is_integer()),
+            unknown_vr: self.variables.iter().map(|v| v.vr).max().unwrap_or(0) + 1000,
+        };
+        // The wrong-accessor tests need a Real vr that no Integer variable shares.
+        assert!(!integer_vrs.contains(&roles.output.vr) && !integer_vrs.contains(&roles.input.vr), "{}", self.model);
+        roles
+    }
+
+    /// Whether the model description declares the optional capability `function` needs.
+    pub fn provides(&self, function: &str) -> bool {
+        let flag = |text: &str| self.xml.contains(text);
+        match function {
+            "fmi2GetDirectionalDerivative" => !flag("providesDirectionalDerivative=\"false\""),
+            "fmi2SetRealInputDerivatives" => !flag("canInterpolateInputs=\"false\""),
+            "fmi2GetRealOutputDerivatives" => !flag("maxOutputDerivativeOrder=\"0\""),
+            _ => true,
+        }
+    }
+
     /// A Co-Simulation instance with the right GUID and the recording logger; panics if refused.
     pub fn instantiate(&'static self, name: &str) -> Instance {
         let log = Arc::new(Log::default());
@@ -315,22 +403,168 @@ impl Fmu {
 
     /// fmi2Instantiate with every argument chosen by the caller (the name pointer is passed as is).
     pub fn instantiate_raw(&self, log: &Arc<Log>, name: &CStr, ty: fmi2Type, guid: &str, logging_on: bool) -> fmi2Component {
+        self.instantiate_with(&log.callbacks(), name, ty, guid, logging_on)
+    }
+
+    /// As [`Fmu::instantiate`], with allocateMemory/freeMemory callbacks that count their calls
+    /// ([`memory_calls`]).
+    pub fn instantiate_counting(&'static self, name: &str) -> Instance {
+        let log = Arc::new(Log::default());
+        let functions = log.counting_callbacks();
+        let c = self.instantiate_with(&functions, &CString::new(name).unwrap(), fmi2CoSimulation, &self.guid, false);
+        assert!(!c.is_null(), "fmi2Instantiate({name}) returned NULL: {:?}", log.messages());
+        Instance { fmu: self, c, log }
+    }
+
+    /// fmi2Instantiate with the given callback structure.
+    pub fn instantiate_with(
+        &self,
+        functions: &fmi2CallbackFunctions,
+        name: &CStr,
+        ty: fmi2Type,
+        guid: &str,
+        logging_on: bool,
+    ) -> fmi2Component {
         let guid = CString::new(guid).unwrap();
-        let functions = log.callbacks();
         let resources = c"file:///nonexistent/resources";
-        // SAFETY: every pointer is valid for the duration of the call; the callbacks stay valid
-        // as long as `log`, which the caller keeps alive until the instance is freed.
+        // SAFETY: every pointer is valid for the duration of the call; the callbacks' environment
+        // (a `Log`) is kept alive by the caller until the instance is freed.
         unsafe {
             (self.api.fmi2Instantiate)(
                 name.as_ptr(),
                 ty,
                 guid.as_ptr(),
                 resources.as_ptr(),
-                &functions,
+                functions,
                 fmi2False,
                 if logging_on { fmi2True } else { fmi2False },
             )
         }
+    }
+}
+
+/// Variables by role (see [`Fmu::roles`]).
+#[derive(Clone, Copy)]
+pub struct Roles {
+    /// The first Real input.
+    pub input: &'static ScalarVariable,
+    /// The first Real output.
+    pub output: &'static ScalarVariable,
+    /// The first tunable Real parameter, if the model has one.
+    pub tunable: Option<&'static ScalarVariable>,
+    /// The first fixed Real parameter, if the model has one.
+    pub fixed: Option<&'static ScalarVariable>,
+    /// The first Integer or Enumeration variable, if the model has one.
+    pub enumeration: Option<&'static ScalarVariable>,
+    /// A value reference no variable has.
+    pub unknown_vr: u32,
+}
+
+// ---- the FMI 2.0 state table --------------------------------------------------------------
+
+pub use fmu_framework::state_machine::Phase;
+
+/// Whether FMI 2.0.4, section 4.2.4 (the table of the Co-Simulation state machine) allows
+/// `function` in `phase`, for the states an instance of ours can reach (stepInProgress,
+/// stepFailed and stepCanceled are unreachable: doStep is synchronous and never answers
+/// fmi2Discard or fmi2Pending). Written from the standard, independently of the framework's
+/// own table (`fmu_framework::state_machine`), so that the two check each other.
+/// Functions without an instance are allowed everywhere.
+pub fn standard_allows(function: &str, phase: Phase) -> bool {
+    use Phase::*;
+    let allowed: &[Phase] = match function {
+        "fmi2GetTypesPlatform" | "fmi2GetVersion" | "fmi2Instantiate" => &Phase::ALL,
+        "fmi2SetDebugLogging" | "fmi2FreeInstance" | "fmi2Reset" | "fmi2GetFMUstate" | "fmi2SetFMUstate"
+        | "fmi2FreeFMUstate" | "fmi2SerializedFMUstateSize" | "fmi2SerializeFMUstate" | "fmi2DeSerializeFMUstate" => {
+            &Phase::ALL
+        }
+        "fmi2SetupExperiment" | "fmi2EnterInitializationMode" => &[Instantiated],
+        "fmi2ExitInitializationMode" => &[InitializationMode],
+        "fmi2Terminate" => &[StepComplete],
+        // Footnote 7 of the table: in the error state values are "usable for debugging only".
+        "fmi2GetReal" | "fmi2GetInteger" | "fmi2GetBoolean" | "fmi2GetString" | "fmi2GetDirectionalDerivative" => {
+            &[InitializationMode, StepComplete, Terminated, Error]
+        }
+        "fmi2GetRealOutputDerivatives" => &[StepComplete, Terminated, Error],
+        "fmi2SetReal" | "fmi2SetInteger" | "fmi2SetBoolean" | "fmi2SetString" | "fmi2SetRealInputDerivatives" => {
+            &[Instantiated, InitializationMode, StepComplete]
+        }
+        "fmi2DoStep" => &[StepComplete],
+        "fmi2CancelStep" => &[], // stepInProgress only
+        "fmi2GetStatus" | "fmi2GetRealStatus" | "fmi2GetIntegerStatus" | "fmi2GetBooleanStatus" | "fmi2GetStringStatus" => {
+            &[StepComplete, Terminated]
+        }
+        other => panic!("{other} is not an FMI 2.0 Co-Simulation function"),
+    };
+    allowed.contains(&phase)
+}
+
+/// Whether the standard allows setting `v` in `phase` (footnotes 1, 3 and 6 of the table:
+/// before initialization ends any parameter or input; afterwards inputs and tunable parameters).
+pub fn standard_may_set(v: &ScalarVariable, phase: Phase) -> bool {
+    let settable = match phase {
+        Phase::Instantiated | Phase::InitializationMode => matches!(v.causality.as_str(), "input" | "parameter"),
+        Phase::StepComplete => v.causality == "input" || (v.causality == "parameter" && v.variability == "tunable"),
+        _ => false,
+    };
+    settable && standard_allows(if v.is_real() { "fmi2SetReal" } else { "fmi2SetInteger" }, phase)
+}
+
+/// The phase recorded in a serialized FMU state (format of `fmu_framework::state_blob`:
+/// magic 8, version 2, GUID length 2, GUID, then the phase code), if the blob is long enough.
+pub fn blob_phase(blob: &[u8]) -> Option<Phase> {
+    let at = 12 + u16::from_le_bytes([*blob.get(10)?, *blob.get(11)?]) as usize;
+    Phase::from_code(*blob.get(at)?)
+}
+
+/// The time recorded in a serialized FMU state (4 bytes after the phase code).
+pub fn blob_time(blob: &[u8]) -> Option<f64> {
+    let at = 12 + u16::from_le_bytes([*blob.get(10)?, *blob.get(11)?]) as usize + 4;
+    Some(f64::from_le_bytes(blob.get(at..at + 8)?.try_into().ok()?))
+}
+
+// ---- memory callbacks that count ----------------------------------------------------------
+
+static ALLOCATE_CALLS: AtomicUsize = AtomicUsize::new(0);
+static FREE_CALLS: AtomicUsize = AtomicUsize::new(0);
+
+/// (allocateMemory calls, freeMemory calls) so far in this process, through
+/// [`Log::counting_callbacks`].
+pub fn memory_calls() -> (usize, usize) {
+    (ALLOCATE_CALLS.load(Ordering::SeqCst), FREE_CALLS.load(Ordering::SeqCst))
+}
+
+/// Room before each block for its size, keeping the block 16-aligned like calloc's.
+const HEADER: usize = 16;
+
+/// fmi2CallbackAllocateMemory: calloc semantics (zeroed; NULL for an impossible size).
+unsafe extern "C" fn counting_allocate(nobj: usize, size: usize) -> *mut c_void {
+    ALLOCATE_CALLS.fetch_add(1, Ordering::SeqCst);
+    let Some(total) = nobj.checked_mul(size).and_then(|n| n.checked_add(HEADER)) else { return std::ptr::null_mut() };
+    let Ok(layout) = Layout::from_size_align(total, HEADER) else { return std::ptr::null_mut() };
+    // SAFETY: the layout has a non-zero size (at least HEADER).
+    let block = unsafe { std::alloc::alloc_zeroed(layout) };
+    if block.is_null() {
+        return block.cast();
+    }
+    // SAFETY: the block has HEADER >= size_of::<usize>() bytes in front, 16-aligned.
+    unsafe {
+        block.cast::<usize>().write(total);
+        block.add(HEADER).cast()
+    }
+}
+
+/// fmi2CallbackFreeMemory: free semantics (NULL is ignored).
+unsafe extern "C" fn counting_free(p: *mut c_void) {
+    FREE_CALLS.fetch_add(1, Ordering::SeqCst);
+    if p.is_null() {
+        return;
+    }
+    // SAFETY: `p` came from `counting_allocate`, which put the total size HEADER bytes before it.
+    unsafe {
+        let block = p.cast::<u8>().sub(HEADER);
+        let total = block.cast::<usize>().read();
+        std::alloc::dealloc(block, Layout::from_size_align_unchecked(total, HEADER));
     }
 }
 
@@ -416,6 +650,11 @@ impl Log {
         }
     }
 
+    /// As [`Log::callbacks`], with counting allocateMemory/freeMemory ([`memory_calls`]).
+    pub fn counting_callbacks(self: &Arc<Self>) -> fmi2CallbackFunctions {
+        fmi2CallbackFunctions { allocateMemory: Some(counting_allocate), freeMemory: Some(counting_free), ..self.callbacks() }
+    }
+
     pub fn environment(self: &Arc<Self>) -> usize {
         Arc::as_ptr(self) as usize
     }
@@ -438,6 +677,11 @@ impl Log {
 
     pub fn len(&self) -> usize {
         self.records.lock().unwrap_or_else(|e| e.into_inner()).len()
+    }
+
+    /// Forgets every record after the first `n`.
+    pub fn truncate(&self, n: usize) {
+        self.records.lock().unwrap_or_else(|e| e.into_inner()).truncate(n);
     }
 }
 
@@ -604,6 +848,50 @@ impl Instance {
 
     /// Frees the instance now (as drop does), e.g. to check that it is clean.
     pub fn free(self) {}
+
+    /// Where the instance is in the state machine, read from a serialized FMU state
+    /// (fmi2GetFMUstate, fmi2SerializeFMUstate and fmi2FreeFMUstate are allowed in every state
+    /// and change nothing); the log is left as it was.
+    pub fn phase(&self) -> Result<Phase, String> {
+        let records = self.log.len();
+        let mut state: fmi2FMUstate = std::ptr::null_mut();
+        let status = unsafe { (self.api().fmi2GetFMUstate)(self.c, &mut state) };
+        if status != fmi2OK {
+            return Err(format!("fmi2GetFMUstate = {status}: {:?}", self.log.errors()));
+        }
+        let blob = self.serialize(state);
+        let freed = self.free_state(&mut state);
+        self.log.truncate(records);
+        let blob = blob.map_err(|s| format!("fmi2SerializeFMUstate = {s}"))?;
+        if freed != fmi2OK {
+            return Err(format!("fmi2FreeFMUstate = {freed}"));
+        }
+        blob_phase(&blob).ok_or_else(|| "no phase in the serialized state".to_string())
+    }
+
+    /// Sets every Real input to [`input_value`]`(k, i)`.
+    pub fn drive(&self, k: usize) {
+        let (vrs, values): (Vec<u32>, Vec<f64>) =
+            self.fmu.real_inputs().iter().enumerate().map(|(i, v)| (v.vr, input_value(k, i))).unzip();
+        self.ok(self.set_real(&vrs, &values), "fmi2SetReal(inputs)");
+    }
+
+    /// `n` steps of the default step size from the current time, with [`Instance::drive`]`(k0 + k)`
+    /// before step k; returns (time, outputs) after each step.
+    pub fn run_driven(&self, k0: usize, n: usize) -> Vec<(f64, Vec<f64>)> {
+        (k0..k0 + n)
+            .flat_map(|k| {
+                self.drive(k);
+                self.run([self.fmu.step_size])
+            })
+            .collect()
+    }
+}
+
+/// A smooth, deterministic input value for step `k` and input `i`, small enough for every
+/// model (a torque, an angle, a velocity).
+pub fn input_value(k: usize, i: usize) -> f64 {
+    0.05 * (0.37 * k as f64 + 1.3 * i as f64).sin()
 }
 
 impl Drop for Instance {
@@ -622,4 +910,38 @@ pub fn assert_bit_identical(a: &[(f64, Vec<f64>)], b: &[(f64, Vec<f64>)], what: 
         let bits = |y: &[f64]| y.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
         assert!(ta.to_bits() == tb.to_bits() && bits(ya) == bits(yb), "{what}: step {k} differs: t {ta} vs {tb}, {ya:?} vs {yb:?}");
     }
+}
+
+// ---- one full cycle, for leak checks ------------------------------------------------------
+
+/// One life of an instance with everything that allocates in the FMU: fmi2Instantiate (with
+/// counting memory callbacks), setupExperiment, initialization with the inputs set, a step,
+/// outputs read, an FMU state taken, serialized, deserialized into a second state and set,
+/// both freed, an error message (every 10th cycle with debug logging on), terminate, free.
+/// `k` varies the inputs. Panics on any unexpected answer.
+pub fn leak_cycle(fmu: &'static Fmu, k: usize) {
+    let inst = fmu.instantiate_counting(&format!("cycle {k}"));
+    if k % 10 == 0 {
+        inst.ok(inst.set_debug_logging(true, &[]), "fmi2SetDebugLogging");
+    }
+    inst.ok(inst.setup_experiment(Some(1e-8), 0.0, None), "fmi2SetupExperiment");
+    inst.ok(inst.enter_initialization_mode(), "fmi2EnterInitializationMode");
+    inst.drive(k);
+    inst.ok(inst.exit_initialization_mode(), "fmi2ExitInitializationMode");
+    inst.ok(inst.do_step(0.0, fmu.step_size), "fmi2DoStep");
+    assert!(inst.outputs().iter().all(|y| y.is_finite()));
+    let mut state = inst.get_state();
+    let blob = inst.serialize(state).expect("fmi2SerializeFMUstate");
+    let (status, mut copy) = inst.deserialize(&blob);
+    inst.ok(status, "fmi2DeSerializeFMUstate");
+    inst.ok(inst.set_state(copy), "fmi2SetFMUstate");
+    inst.ok(inst.free_state(&mut state), "fmi2FreeFMUstate");
+    inst.ok(inst.free_state(&mut copy), "fmi2FreeFMUstate");
+    assert_eq!(inst.set_real(&[fmu.roles().unknown_vr], &[0.0]), fmi2Error, "an unknown vr");
+    inst.ok(inst.reset(), "fmi2Reset");
+    inst.ok(inst.setup_experiment(None, 0.0, None), "fmi2SetupExperiment");
+    inst.ok(inst.enter_initialization_mode(), "fmi2EnterInitializationMode");
+    inst.ok(inst.exit_initialization_mode(), "fmi2ExitInitializationMode");
+    inst.ok(inst.terminate(), "fmi2Terminate");
+    inst.free();
 }
