@@ -121,7 +121,7 @@ def _gains_table(rows: list[dict], kind: str, ctl: str) -> str:
 def _performance_table(rows: list[dict], kind: str) -> str:
     header = ["controller", "gain set", "SSE", "overshoot %", "rise 10–90 % [ms]", "settling 2 % [ms]",
               "steady-state error [rad]", "peak |τ_m| [N·m]", "max Re λ [1/s]", "1 − ρ sampled", "Routh C1–C4",
-              f"long run", "stable"]
+              "long run", "stable"]
     body = []
     for r in rows:
         if r["experiment"] != kind:
@@ -290,7 +290,7 @@ def _claims(rows: list[dict], sweep_c: list[dict], sweep_h: list[dict], rest: li
         text.append(f"With Table 3's gains: NDC SSE {fmt(n_s['sse'], 5)} vs P-PI SSE {fmt(p_s['sse'], 5)} "
                     f"(late max |e| {fmt(n_s['max_abs_error_late'], 3)} vs {fmt(p_s['max_abs_error_late'], 3)} rad): "
                     + ("the NDC tracks better, as claimed" if n_s["sse"] < p_s["sse"] else "the P-PI tracks better")
-                    + (f", although Table 3's NDC is not stable by our verdict" if not n_s["stable"] else "") + ". ")
+                    + (", although Table 3's NDC is not stable by our verdict" if not n_s["stable"] else "") + ". ")
     nb, pb = best_stable(rows, "sine", NDC), best_stable(rows, "sine", PPI)
     if nb and pb:
         text.append(f"Best stable tuned gains: NDC SSE {fmt(nb['sse'], 5)} ({nb['gain_set']}) vs P-PI SSE "

@@ -7,7 +7,6 @@ the same independent reference (sampled_reference.py).
 
 from __future__ import annotations
 
-import dataclasses
 import math
 
 import numpy as np

@@ -7,10 +7,6 @@ Value references are always read from modelDescription.xml.
 from __future__ import annotations
 
 import dataclasses
-import pathlib
-import re
-import subprocess
-import sys
 
 import numpy as np
 import pytest
@@ -412,30 +408,8 @@ def test_get_set_fmu_state(plant_model_description, plant_unzip_dir):
 # --------------------------------------------------------------------------- other tools
 
 
-def _fmutool() -> pathlib.Path:
-    repo_root = pathlib.Path(__file__).resolve().parents[2]
-    candidates = [pathlib.Path(sys.executable).parent / "fmutool", repo_root / ".venv" / "bin" / "fmutool"]
-    for c in candidates:
-        if c.is_file():
-            return c
-    pytest.fail(f"fmutool not found in {[str(c) for c in candidates]}; run scripts/setup-venv.sh", pytrace=False)
-
-
-def test_fmutool_check(plant_fmu_path):
-    proc = subprocess.run(
-        [str(_fmutool()), "-input", str(plant_fmu_path), "-check"],
-        stdout=subprocess.PIPE,
-        stderr=subprocess.STDOUT,
-        text=True,
-        timeout=300,
-    )
-    print(proc.stdout)
-    bad = [line for line in proc.stdout.splitlines() if re.match(r"\s*(ERROR|CRITICAL|FATAL)\b", line)]
-    assert proc.returncode == 0, f"fmutool -check exited {proc.returncode}:\n{proc.stdout}"
-    assert not bad, "fmutool -check reported:\n" + "\n".join(bad)
-    # both checkers ran and passed (XSD schema and FMI semantic rules)
-    assert "compliant with FMI-2.0" in proc.stdout, proc.stdout
-    assert "No semantic error" in proc.stdout, proc.stdout
+def test_fmutool_check(plant_fmu_path, fmutool_check):
+    fmutool_check(plant_fmu_path)
 
 
 def test_libcosim_execution(plant_fmu_path, plant_vr, report):
