@@ -1,0 +1,31 @@
+"""The .fmu archives: layout, determinism, and agreement with the committed model descriptions."""
+
+from __future__ import annotations
+
+import zipfile
+
+import pytest
+
+from conftest import DIST_DIR, REPO_ROOT
+
+MODELS = ["FlexibleJointPlant", "FlexibleJointController", "FlexibleJointArm2", "FlexibleJointArm2Controller"]
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_archive_layout_is_deterministic_and_standard(model):
+    path = DIST_DIR / f"{model}.fmu"
+    assert path.is_file(), f"{path} missing: scripts/build-fmus.sh writes it"
+    with zipfile.ZipFile(path) as z:
+        infos = z.infolist()
+        names = [i.filename for i in infos]
+        assert names == sorted(names), "entries are sorted"
+        assert set(names) == {"modelDescription.xml", f"binaries/linux64/{model}.so", "documentation/index.html"}
+        for i in infos:
+            assert not i.filename.startswith(("./", "/")) and "\\" not in i.filename
+            assert i.date_time == (1980, 1, 1, 0, 0, 0), f"{i.filename}: fixed timestamp"
+        xml = z.read("modelDescription.xml").decode()
+        doc = z.read("documentation/index.html").decode()
+    committed = (REPO_ROOT / "modelDescription" / f"{model}.xml").read_text()
+    assert xml == committed, "the archive's modelDescription.xml is the committed one"
+    assert f'modelIdentifier="{model}"' in xml
+    assert "<table>" in doc and ("<h2>Equations</h2>" in doc or "<h2>Law" in doc), "documentation has the equations and variables"
