@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlexibleJointArm2" guid="{1bc2a9e5-f2a1-e72a-589b-e865ec765cc2}" description="Planar two-link arm in the vertical plane with elastic joints (Spong&apos;s model): link and rotor inertias, joint stiffnesses, gravity" generationTool="fmu-framework 0.1.0 (Rust)" version="0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="FlexibleJointArm2" guid="{6c033ec1-91bf-0a6d-a510-8a8183605fbf}" description="Planar two-link arm in the vertical plane with elastic joints (Spong&apos;s model): link and rotor inertias, joint stiffnesses, gravity" generationTool="fmu-framework 0.1.0 (Rust)" version="0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="FlexibleJointArm2" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N.m">
@@ -60,6 +60,7 @@
     <Category name="logStatusError" description="Errors: misuse of the FMI API, invalid values, failed steps (always logged)"/>
     <Category name="logStatusWarning" description="Warnings"/>
     <Category name="logCalls" description="Every FMI function call with its scalar arguments"/>
+    <Category name="logAll" description="All of the categories above"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="2.0" tolerance="1e-10" stepSize="0.001"/>
   <ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlexibleJointArm2Controller" guid="{63ef5d09-c8c1-9e7b-de0c-3c3570549679}" description="Variable-structure (sliding-mode) controller with PD feedback and fast-mode damping for a two-link arm with elastic joints" generationTool="fmu-framework 0.1.0 (Rust)" version="0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="FlexibleJointArm2Controller" guid="{8a310993-62c9-ab8d-cd10-30387989de5a}" description="Variable-structure (sliding-mode) controller with PD feedback and fast-mode damping for a two-link arm with elastic joints" generationTool="fmu-framework 0.1.0 (Rust)" version="0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="FlexibleJointArm2Controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -78,6 +78,7 @@
     <Category name="logStatusError" description="Errors: misuse of the FMI API, invalid values, failed steps (always logged)"/>
     <Category name="logStatusWarning" description="Warnings"/>
     <Category name="logCalls" description="Every FMI function call with its scalar arguments"/>
+    <Category name="logAll" description="All of the categories above"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="2.0" tolerance="1e-10" stepSize="0.0001"/>
   <ModelVariables>

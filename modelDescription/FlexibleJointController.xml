@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlexibleJointController" guid="{1e5048ea-f241-dfd9-c4ed-636b7e6ef272}" description="Sampled-data position controller for a flexible-joint arm: nonlinear damping (PI + nonlinear motor-velocity feedback), cascaded P-PI, or sliding mode" generationTool="fmu-framework 0.1.0 (Rust)" version="0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="FlexibleJointController" guid="{8debaa82-fc68-4ce9-deb2-81addd8f5a2b}" description="Sampled-data position controller for a flexible-joint arm: nonlinear damping (PI + nonlinear motor-velocity feedback), cascaded P-PI, or sliding mode" generationTool="fmu-framework 0.1.0 (Rust)" version="0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="FlexibleJointController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -73,6 +73,7 @@
     <Category name="logStatusError" description="Errors: misuse of the FMI API, invalid values, failed steps (always logged)"/>
     <Category name="logStatusWarning" description="Warnings"/>
     <Category name="logCalls" description="Every FMI function call with its scalar arguments"/>
+    <Category name="logAll" description="All of the categories above"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="2.0" tolerance="1e-10" stepSize="0.001"/>
   <ModelVariables>

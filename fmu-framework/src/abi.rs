@@ -189,7 +189,7 @@ pub fn model_description_ptr(cache: &'static std::sync::OnceLock<CString>, xml: 
 /// Arguments as fmi2Instantiate of the standard: each pointer NULL or valid.
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn instantiate<M: Model>(
-    guid: &'static str,
+    guid: fn() -> &'static str,
     instance_name: fmi2String,
     fmu_type: fmi2Type,
     fmu_guid: fmi2String,
@@ -219,6 +219,11 @@ pub unsafe fn instantiate<M: Model>(
         if fmu_type != fmi2CoSimulation {
             return refuse(format!("{} is a Co-Simulation FMU; fmuType {fmu_type} is not supported", M::NAME));
         }
+        if let Err(e) = check_table(M::variables()) {
+            return refuse(format!("the variable table is malformed: {e}"));
+        }
+        // The GUID renders the description, which needs a well-formed table.
+        let guid = guid();
         // SAFETY: NULL checked; NUL-terminated by the precondition.
         match unsafe { string(fmu_guid, "fmuGUID") } {
             Err(e) => return refuse(e),
@@ -229,9 +234,6 @@ pub unsafe fn instantiate<M: Model>(
                 ))
             }
             Ok(_) => {}
-        }
-        if let Err(e) = check_table(M::variables()) {
-            return refuse(format!("the variable table is malformed: {e}"));
         }
         let component = Box::new(Component::<M> { tag: TAG, instance: Instance::new(logger, guid) });
         if component.instance.logger.wants(Category::Calls) {
@@ -525,7 +527,8 @@ pub unsafe fn serialize_fmu_state<M: Model>(
 }
 
 /// # Safety
-/// See the note above; `bytes` holds `size` readable bytes, `state` points to an `fmi2FMUstate`.
+/// See the note above; `bytes` holds `size` readable bytes, `state` points to a writable
+/// `fmi2FMUstate` (its input value is not read).
 pub unsafe fn deserialize_fmu_state<M: Model>(
     c: fmi2Component,
     bytes: *const fmi2Byte,
@@ -535,8 +538,9 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     unsafe {
         with::<M>(c, Call::FmuState, "fmi2DeSerializeFMUstate", |inst| {
             let data = slice(bytes.cast::<u8>(), size, "serializedState")?;
-            let existing = read(state, "FMUstate")?;
-            let address = inst.deserialize_fmu_state(data, existing as usize)?;
+            // Checked before the work, so that a bad pointer changes nothing.
+            check_array(state.cast_const(), 1, "FMUstate")?;
+            let address = inst.deserialize_fmu_state(data)?;
             write(state, address as fmi2FMUstate, "FMUstate")
         })
     }

@@ -130,8 +130,9 @@ impl<M: Model> Instance<M> {
             return Err(format!("fmi2SetupExperiment: startTime {start} is not finite"));
         }
         if let Some(stop) = stop {
-            if !(stop.is_finite() && stop >= start) {
-                return Err(format!("fmi2SetupExperiment: stopTime {stop} must be finite and >= startTime {start}"));
+            // +inf is how some masters say "no end".
+            if !(stop >= start) {
+                return Err(format!("fmi2SetupExperiment: stopTime {stop} must be >= startTime {start}"));
             }
         }
         self.core.experiment = Experiment { start_time: start, tolerance };
@@ -399,16 +400,10 @@ impl<M: Model> Instance<M> {
         state_blob::encode(snapshot, self.guid).map_err(|e| format!("{function}: {e}"))
     }
 
-    /// fmi2DeSerializeFMUstate: `existing`, if one of ours, is overwritten; otherwise a new
-    /// state is made (the standard makes the input value of *FMUstate meaningless).
-    pub fn deserialize_fmu_state(&mut self, bytes: &[u8], existing: usize) -> CallResult<usize> {
+    /// fmi2DeSerializeFMUstate: "constructs a copy of the FMU state" (FMI 2.0 §2.1.8), always a
+    /// new one; a state the importer passed in *FMUstate stays as it was.
+    pub fn deserialize_fmu_state(&mut self, bytes: &[u8]) -> CallResult<usize> {
         let snapshot = state_blob::decode::<M>(bytes, self.guid).map_err(|e| format!("fmi2DeSerializeFMUstate: {e}"))?;
-        match self.snapshot_position(existing) {
-            Some(i) if existing != 0 => {
-                *self.snapshots[i] = snapshot;
-                Ok(existing)
-            }
-            _ => Ok(self.store_snapshot(snapshot)),
-        }
+        Ok(self.store_snapshot(snapshot))
     }
 }

@@ -96,7 +96,7 @@ macro_rules! export_fmu {
                 visible: fmi2Boolean,
                 logging_on: fmi2Boolean,
             ) -> fmi2Component {
-                unsafe { abi::instantiate::<M>(guid(), name, ty, guid_, resources, functions, visible, logging_on) }
+                unsafe { abi::instantiate::<M>(guid, name, ty, guid_, resources, functions, visible, logging_on) }
             }
 
             #[no_mangle]

@@ -15,6 +15,9 @@ pub enum Category {
 impl Category {
     pub const ALL: [Category; 3] = [Category::Error, Category::Warning, Category::Calls];
 
+    /// The standard's name for "every category" (FMI 2.0 §2.2.4), declared beside ours.
+    pub const LOG_ALL: &'static CStr = c"logAll";
+
     pub fn name(self) -> &'static CStr {
         match self {
             Category::Error => c"logStatusError",
@@ -71,13 +74,15 @@ impl Logger {
     /// fmi2SetDebugLogging: on with no categories enables all of them, on with categories only
     /// those; unknown names are rejected before anything changes.
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&CStr]) -> Result<(), String> {
+        let all = Category::ALL.iter().fold(0, |m, c| m | c.bit());
         let mut mask = 0;
         for name in categories {
             match Category::ALL.iter().find(|c| c.name() == *name) {
                 Some(c) => mask |= c.bit(),
+                None if *name == Category::LOG_ALL => mask = all,
                 None => {
                     return Err(format!(
-                        "fmi2SetDebugLogging: unknown log category \"{}\"; declared: {}",
+                        "fmi2SetDebugLogging: unknown log category \"{}\"; declared: {}, logAll",
                         name.to_string_lossy(),
                         Category::ALL.map(|c| c.name().to_string_lossy().into_owned()).join(", ")
                     ))
@@ -87,7 +92,7 @@ impl Logger {
         // FMI 2.0 §2.1.5: loggingOn switches debug logging; with categories, only those log.
         self.logging_on = on;
         if on {
-            self.enabled = if categories.is_empty() { Category::ALL.iter().fold(0, |m, c| m | c.bit()) } else { mask };
+            self.enabled = if categories.is_empty() { all } else { mask };
         }
         Ok(())
     }
@@ -139,6 +144,8 @@ mod tests {
         assert!(l.enabled_for(Category::Calls) && l.enabled_for(Category::Warning));
         l.set_debug_logging(true, &[c"logCalls"]).unwrap();
         assert!(l.enabled_for(Category::Calls) && !l.enabled_for(Category::Warning), "only the listed ones");
+        l.set_debug_logging(true, &[c"logAll"]).unwrap();
+        assert!(l.enabled_for(Category::Calls) && l.enabled_for(Category::Warning), "logAll is every category");
         l.set_debug_logging(false, &[]).unwrap();
         assert!(!l.enabled_for(Category::Calls) && l.enabled_for(Category::Error));
     }

@@ -46,7 +46,8 @@ impl Solver {
         Solver { tolerance: Some(Tolerance { rtol, atol: rtol }), method: Dop853::default() }
     }
 
-    /// Integrates `y' = f(t, y)` over [t, t + h].
+    /// Integrates `y' = f(t, y)` over [t, t + h]. On failure `y` and the solver are left as
+    /// they were: a failed step changes nothing.
     pub fn advance<const N: usize>(
         &mut self,
         f: impl FnMut(f64, &[f64; N]) -> [f64; N],
@@ -55,7 +56,10 @@ impl Solver {
         h: f64,
     ) -> Result<Stats, ModelError> {
         let tolerance = self.tolerance.ok_or("the model was not initialized")?;
-        self.method.integrate(f, t, y, t + h, tolerance).map_err(ModelError)
+        let mut trial = *y;
+        let stats = self.method.integrate(f, t, &mut trial, t + h, tolerance).map_err(ModelError)?;
+        *y = trial;
+        Ok(stats)
     }
 
     /// Appends the three values of the FMU state: next step, rtol, atol (0, 0 before start).
@@ -245,6 +249,10 @@ mod tests {
         assert!(Solver::restore(&[f64::NAN, 1e-9, 1e-9]).is_err());
         assert!(Solver::restore(&[1e-3, 1e-9, 0.0]).is_err());
         assert!(Solver::default().advance(|_, y| [y[0]], 0.0, &mut y, 1.0).is_err(), "not started");
+        // A failed step leaves state and solver untouched.
+        let (before, y_before) = (s, y);
+        assert!(s.advance(|_, y| [y[0] * y[0] * 1e3], 0.5, &mut y, 10.0).is_err());
+        assert_eq!((s, y), (before, y_before));
     }
 
     #[test]

@@ -147,6 +147,7 @@ fn render<M: Model>(guid: &str) -> String {
     for c in Category::ALL {
         x.empty("Category", &[("name", &c.name().to_string_lossy()), ("description", c.description())]);
     }
+    x.empty("Category", &[("name", &Category::LOG_ALL.to_string_lossy()), ("description", "All of the categories above")]);
     x.close("LogCategories");
 
     let d = M::DEFAULT_EXPERIMENT;

@@ -707,7 +707,7 @@ impl Fuzzer {
                     if careful || self.rng.percent(80) { start + self.rng.uniform(0.0, 10.0) } else { self.rng.real() };
                 let valid = (!tol_defined || (tol.is_finite() && tol > 0.0 && tol < 1.0))
                     && start.is_finite()
-                    && (!stop_defined || (stop.is_finite() && stop >= start));
+                    && (!stop_defined || stop >= start); // +inf stopTime means "no end"
                 let what = || {
                     format!("fmi2SetupExperiment(tol {tol_defined}/{tol}, start {start}, stop {stop_defined}/{stop})")
                 };
@@ -1258,8 +1258,9 @@ impl Fuzzer {
             (fmu.api.fmi2DeSerializeFMUstate)(c, bytes.as_ptr().cast(), bytes.len(), &mut state)
         }) == fmi2OK
         {
+            // Always a new state (FMI 2.0: "constructs a copy"); the one passed in stays live.
             let got = state as usize;
-            if (own && got != existing) || (!own && (got == 0 || self.any_live(got))) {
+            if got == 0 || self.any_live(got) {
                 self.violation(Some(i), format!("{}: returned {got:#x}", what()));
             }
             let read = if same { Some(snap) } else { blob_snap(&bytes, true) };

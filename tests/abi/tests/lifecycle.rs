@@ -54,7 +54,7 @@ fn model_description_is_the_documented_interface() {
     for p in ["J_m", "J_l", "K", "C", "m_link", "d_link", "g", "theta_l_start", "omega_l_start", "theta_m_start", "omega_m_start"] {
         assert_eq!(fmu.variable(p).causality, "parameter", "{p}");
     }
-    assert_eq!(fmu.log_categories, ["logStatusError", "logStatusWarning", "logCalls"]);
+    assert_eq!(fmu.log_categories, ["logStatusError", "logStatusWarning", "logCalls", "logAll"]);
 }
 
 #[test]
