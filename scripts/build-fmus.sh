@@ -1,7 +1,30 @@
 #!/usr/bin/env bash
 # Builds the release libraries of every FMU crate and packages them into dist/*.fmu.
+#
+# The libraries are linked against glibc 2.17's symbol versions (cargo-zigbuild with zig from
+# PyPI), so that the FMUs load on the older Linux hosts that FMI tools run on (RHEL 8, Ubuntu
+# 20.04, ...), not only on a glibc as new as the build machine's. The tools are installed on
+# first use: zig into .venv (requirements.txt), cargo-zigbuild into .tools/.
+# FMU_NATIVE_BUILD=1 builds with the host's linker instead (the binaries then need the host's glibc).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 MODELS=(FlexibleJointPlant FlexibleJointController FlexibleJointArm2 FlexibleJointArm2Controller)
-cargo build --release --quiet -p fmu-plant -p fmu-controller -p fmu-arm2 -p fmu-arm2-controller
-cargo run --release --quiet -p fmu-pack -- "${MODELS[@]}"
+PACKAGES=(-p fmu-plant -p fmu-controller -p fmu-arm2 -p fmu-arm2-controller)
+GLIBC=2.17
+ZIGBUILD_VERSION=0.24.1
+TARGET=x86_64-unknown-linux-gnu
+
+if [ "${FMU_NATIVE_BUILD:-0}" = "1" ]; then
+    cargo build --release --quiet "${PACKAGES[@]}"
+    LIB_DIR=target/release
+else
+    bash scripts/setup-venv.sh >&2
+    if ! .tools/bin/cargo-zigbuild --version 2>/dev/null | grep -q "$ZIGBUILD_VERSION"; then
+        echo "[build-fmus] installing cargo-zigbuild $ZIGBUILD_VERSION into .tools/ (once)" >&2
+        cargo install --quiet --locked --root .tools --version "$ZIGBUILD_VERSION" cargo-zigbuild
+    fi
+    PATH="$PWD/.tools/bin:$PWD/.venv/bin:$PATH" \
+        cargo zigbuild --release --quiet --target "$TARGET.$GLIBC" "${PACKAGES[@]}"
+    LIB_DIR=target/$TARGET/release
+fi
+cargo run --release --quiet -p fmu-pack -- --lib-dir "$LIB_DIR" "${MODELS[@]}"

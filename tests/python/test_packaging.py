@@ -29,3 +29,25 @@ def test_archive_layout_is_deterministic_and_standard(model):
     assert xml == committed, "the archive's modelDescription.xml is the committed one"
     assert f'modelIdentifier="{model}"' in xml
     assert "<table>" in doc and ("<h2>Equations</h2>" in doc or "<h2>Law" in doc), "documentation has the equations and variables"
+
+
+def _glibc_versions(library: bytes, tmp_path) -> list[tuple[int, ...]]:
+    import re
+    import shutil
+    import subprocess
+
+    objdump = shutil.which("objdump")
+    assert objdump, "objdump (binutils) is needed to read the binaries' symbol versions"
+    so = tmp_path / "lib.so"
+    so.write_bytes(library)
+    out = subprocess.run([objdump, "-T", str(so)], capture_output=True, text=True, check=True).stdout
+    return sorted({tuple(int(x) for x in v.split(".")) for v in re.findall(r"GLIBC_(\d+(?:\.\d+)+)", out)})
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_binaries_load_on_glibc_2_17(model, tmp_path):
+    """scripts/build-fmus.sh links against glibc 2.17's symbols: the FMUs load on older hosts."""
+    with zipfile.ZipFile(DIST_DIR / f"{model}.fmu") as z:
+        versions = _glibc_versions(z.read(f"binaries/linux64/{model}.so"), tmp_path)
+    assert versions, "the binary links glibc"
+    assert versions[-1] <= (2, 17), f"needs GLIBC_{'.'.join(map(str, versions[-1]))}"

@@ -1,5 +1,6 @@
-//! `fmu-pack <ModelIdentifier>...`: writes `dist/<ModelIdentifier>.fmu` for each model from
-//! `target/release/lib<ModelIdentifier>.so`.
+//! `fmu-pack [--lib-dir DIR] <ModelIdentifier>...`: writes `dist/<ModelIdentifier>.fmu` for
+//! each model from `DIR/lib<ModelIdentifier>.so` (default `target/release`, relative to the
+//! workspace).
 //!
 //! The model description is taken from the shared library itself (its exported
 //! `fmu_framework_model_description`), so the archive's XML and binary cannot disagree; it must
@@ -105,8 +106,8 @@ pre{{background:#f4f4f4;padding:0.6em}}</style></head>\n<body>\n<h1>{model}</h1>
     ))
 }
 
-fn pack(root: &Path, model: &str) -> Result<PathBuf, String> {
-    let library = root.join(format!("target/release/lib{model}.so"));
+fn pack(root: &Path, lib_dir: &Path, model: &str) -> Result<PathBuf, String> {
+    let library = root.join(lib_dir).join(format!("lib{model}.so"));
     let xml = description_from_library(&library)?;
     let committed_path = root.join(format!("modelDescription/{model}.xml"));
     let committed = std::fs::read_to_string(&committed_path).unwrap_or_default();
@@ -150,14 +151,23 @@ fn pack(root: &Path, model: &str) -> Result<PathBuf, String> {
 }
 
 fn main() -> ExitCode {
-    let models: Vec<String> = std::env::args().skip(1).collect();
-    if models.is_empty() {
-        eprintln!("usage: fmu-pack <ModelIdentifier>...");
+    let mut args: Vec<String> = std::env::args().skip(1).collect();
+    let mut lib_dir = PathBuf::from("target/release");
+    if let Some(i) = args.iter().position(|a| a == "--lib-dir") {
+        if i + 1 >= args.len() {
+            eprintln!("fmu-pack: --lib-dir needs a directory");
+            return ExitCode::from(2);
+        }
+        lib_dir = PathBuf::from(args.remove(i + 1));
+        args.remove(i);
+    }
+    if args.is_empty() {
+        eprintln!("usage: fmu-pack [--lib-dir DIR] <ModelIdentifier>...");
         return ExitCode::from(2);
     }
     let root = workspace_root();
-    for model in &models {
-        match pack(&root, model) {
+    for model in &args {
+        match pack(&root, &lib_dir, model) {
             Ok(path) => println!("wrote {}", path.strip_prefix(&root).unwrap_or(&path).display()),
             Err(e) => {
                 eprintln!("fmu-pack: {model}: {e}");
