@@ -334,8 +334,7 @@ def _initialized_slave(md, unzip_dir, values):
 def test_variable_communication_steps(plant_model_description, plant_unzip_dir, report):
     """canHandleVariableCommunicationStepSize: an irregular grid (0.05 ms .. 30 ms) is as accurate."""
     md = plant_model_description
-    if not md.coSimulation.canHandleVariableCommunicationStepSize:
-        pytest.skip("FMU does not declare canHandleVariableCommunicationStepSize")
+    assert md.coSimulation.canHandleVariableCommunicationStepSize, "the plant declares variable steps"
     values = ACCURACY_CASES["gravity_damped_load_all_starts"]
     rng = np.random.default_rng(12345)
     steps = rng.choice([5e-5, 1e-4, 1e-3, 2.5e-3, 1e-2, 3e-2], size=200)
@@ -358,11 +357,10 @@ def test_variable_communication_steps(plant_model_description, plant_unzip_dir, 
 
 
 def test_get_set_fmu_state(plant_model_description, plant_unzip_dir):
-    """canGetAndSetFMUstate / canSerializeFMUstate, when declared: restoring a saved state (directly or
+    """canGetAndSetFMUstate / canSerializeFMUstate (declared): restoring a saved state (directly or
     through serialization) and stepping again reproduces the same outputs exactly."""
     md = plant_model_description
-    if not md.coSimulation.canGetAndSetFMUstate:
-        pytest.skip("FMU does not declare canGetAndSetFMUstate")
+    assert md.coSimulation.canGetAndSetFMUstate and md.coSimulation.canSerializeFMUstate, "the plant declares FMU states"
     values = ACCURACY_CASES["gravity_damped_load_all_starts"]
     h, n_first, n_second = 1e-3, 300, 200
     fmu, out_vrs = _initialized_slave(md, plant_unzip_dir, values)
