@@ -106,10 +106,6 @@ impl<M: Model> Instance<M> {
         self.logger.log(category, message);
     }
 
-    pub fn model(&self) -> &M {
-        &self.core.model
-    }
-
     pub fn time(&self) -> f64 {
         self.core.time
     }
@@ -152,9 +148,10 @@ impl<M: Model> Instance<M> {
         core.model.validate().map_err(|e| format!("fmi2ExitInitializationMode: {}", e.0))?;
         core.model.initialize(&core.experiment).map_err(|e| format!("fmi2ExitInitializationMode: {}", e.0))?;
         core.model.update_outputs();
-        core.outputs_stale = false;
         core.parameters_changed = false;
+        // As in `refresh`: outputs that fail the check stay stale, so every read refuses them.
         self.check_outputs("fmi2ExitInitializationMode")?;
+        self.core.outputs_stale = false;
         self.core.phase = Phase::StepComplete;
         Ok(())
     }
