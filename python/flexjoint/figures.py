@@ -9,6 +9,19 @@ import numpy as np
 from .paper import CONTROLLERS, LABEL, PAPER_TABLE
 
 
+def _decorate(ax, ylabel=None, xlabel=None, title=None, legend=False) -> None:
+    """The labels, title, small legend and light grid every axis of these figures gets."""
+    if ylabel:
+        ax.set_ylabel(ylabel)
+    if xlabel:
+        ax.set_xlabel(xlabel)
+    if title:
+        ax.set_title(title)
+    if legend:
+        ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+
+
 def _pick(rows: list[dict], experiment: str, controller: str, gain_set: str) -> dict | None:
     return next((r for r in rows if r["experiment"] == experiment and r["controller"] == controller
                  and r["gain_set"] == gain_set), None)
@@ -53,19 +66,9 @@ def write_figures(out: Path, results: list[dict], best_stable) -> list[str]:
             ax3.plot(c["t"][sel], c["theta_l"][sel], styles[label.split(",")[0]], lw=1.2, label=label)
             if "gamma" in c:
                 ax2.plot(c["t"], c["gamma"], lw=1.2, label=label)
-        ax1.set_ylabel("link angle θ_l [rad]")
-        ax1.set_title("Step response (cf. paper 1, Fig. 5a)")
-        ax1.legend(fontsize=8)
-        ax1.grid(alpha=0.3)
-        ax3.set_ylabel("link angle θ_l [rad]")
-        ax3.set_xlabel("time [s]")
-        ax3.set_title("The first 0.3 s")
-        ax3.grid(alpha=0.3)
-        ax2.set_ylabel("Γ(e) = 1 + tanh(−βe²)")
-        ax2.set_xlabel("time [s]")
-        ax2.set_title("Nonlinear damping function over time (cf. Fig. 5b)")
-        ax2.legend(fontsize=8)
-        ax2.grid(alpha=0.3)
+        _decorate(ax1, ylabel="link angle θ_l [rad]", title="Step response (cf. paper 1, Fig. 5a)", legend=True)
+        _decorate(ax3, ylabel="link angle θ_l [rad]", xlabel="time [s]", title="The first 0.3 s")
+        _decorate(ax2, ylabel="Γ(e) = 1 + tanh(−βe²)", xlabel="time [s]", title="Nonlinear damping function over time (cf. Fig. 5b)", legend=True)
         fig.tight_layout()
         fig.savefig(out / "fig5_step.png", dpi=110)
         plt.close(fig)
@@ -80,15 +83,8 @@ def write_figures(out: Path, results: list[dict], best_stable) -> list[str]:
             c = r["columns"]
             ax1.plot(c["t"], c["theta_l"], styles[label.split(",")[0]], lw=1.2, label=label)
             ax2.plot(c["t"], c["e"], styles[label.split(",")[0]], lw=1.2, label=label)
-        ax1.set_ylabel("link angle θ_l [rad]")
-        ax1.set_title("Sinusoidal response (cf. paper 1, Fig. 6a)")
-        ax1.legend(fontsize=8)
-        ax1.grid(alpha=0.3)
-        ax2.set_ylabel("error e = θ_ref − θ_l [rad]")
-        ax2.set_xlabel("time [s]")
-        ax2.set_title("Tracking error (cf. Fig. 6b)")
-        ax2.legend(fontsize=8)
-        ax2.grid(alpha=0.3)
+        _decorate(ax1, ylabel="link angle θ_l [rad]", title="Sinusoidal response (cf. paper 1, Fig. 6a)", legend=True)
+        _decorate(ax2, ylabel="error e = θ_ref − θ_l [rad]", xlabel="time [s]", title="Tracking error (cf. Fig. 6b)", legend=True)
         fig.tight_layout()
         fig.savefig(out / "fig6_sine.png", dpi=110)
         plt.close(fig)
@@ -137,11 +133,7 @@ def write_figures(out: Path, results: list[dict], best_stable) -> list[str]:
                 for c, v, st in pts:
                     ax.plot(c, v, "o", color=line.get_color(), mfc=line.get_color() if st else "white")
             ax.set_xscale("symlog", linthresh=1e-3)
-            ax.set_xlabel("shaft damping C [N·m·s/rad]")
-            ax.set_ylabel(ylabel)
-            ax.set_title(f"{kind}: paper's gains vs damping (filled = stable)")
-            ax.grid(alpha=0.3)
-            ax.legend(fontsize=8)
+            _decorate(ax, ylabel=ylabel, xlabel="shaft damping C [N·m·s/rad]", title=f"{kind}: paper's gains vs damping (filled = stable)", legend=True)
         fig.tight_layout()
         fig.savefig(out / "sweep_damping.png", dpi=110)
         plt.close(fig)

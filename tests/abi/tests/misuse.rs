@@ -131,28 +131,11 @@ fn a_component_that_is_not_one_is_rejected_by_every_function() {
 
 // ---- array arguments ---------------------------------------------------------------------
 
-/// (name, call with vr, n and an untyped value array)
-type ArrayCall = (&'static str, unsafe fn(&Api, fmi2Component, *const u32, usize, *mut c_void) -> fmi2Status);
-
-const ARRAY_CALLS: [ArrayCall; 8] = [
-    ("fmi2GetReal", |a, c, vr, n, v| unsafe { (a.fmi2GetReal)(c, vr, n, v.cast()) }),
-    ("fmi2GetInteger", |a, c, vr, n, v| unsafe { (a.fmi2GetInteger)(c, vr, n, v.cast()) }),
-    ("fmi2GetBoolean", |a, c, vr, n, v| unsafe { (a.fmi2GetBoolean)(c, vr, n, v.cast()) }),
-    ("fmi2GetString", |a, c, vr, n, v| unsafe { (a.fmi2GetString)(c, vr, n, v.cast()) }),
-    ("fmi2SetReal", |a, c, vr, n, v| unsafe { (a.fmi2SetReal)(c, vr, n, v.cast_const().cast()) }),
-    ("fmi2SetInteger", |a, c, vr, n, v| unsafe { (a.fmi2SetInteger)(c, vr, n, v.cast_const().cast()) }),
-    ("fmi2SetBoolean", |a, c, vr, n, v| unsafe { (a.fmi2SetBoolean)(c, vr, n, v.cast_const().cast()) }),
-    ("fmi2SetString", |a, c, vr, n, v| unsafe { (a.fmi2SetString)(c, vr, n, v.cast_const().cast()) }),
-];
-
-/// Zeroed storage that fits one value of any type: 0.0, 0, fmi2False, a NULL string.
-#[repr(C, align(8))]
-struct Values([u8; 64]);
 
 #[test]
 fn null_and_misaligned_arrays_are_rejected_and_empty_ones_accepted() {
     let vr = [0u32, 0];
-    for (name, call) in ARRAY_CALLS {
+    for (name, call) in ARRAY_FUNCTIONS {
         let mut values = Values([0; 64]);
         let v: *mut c_void = values.0.as_mut_ptr().cast();
         let odd_vr = unsafe { vr.as_ptr().cast::<u8>().add(1).cast::<u32>() };
@@ -176,7 +159,7 @@ fn null_and_misaligned_arrays_are_rejected_and_empty_ones_accepted() {
 
 #[test]
 fn an_unknown_value_reference_is_named_in_the_error() {
-    for (name, call) in ARRAY_CALLS {
+    for (name, call) in ARRAY_FUNCTIONS {
         let inst = instance_in(Phase::Initializing);
         let mut values = Values([0; 64]);
         let vrs = [0u32, 4242];

@@ -23,7 +23,7 @@
 mod common;
 
 use std::cell::RefCell;
-use std::ffi::{c_void, CStr, CString};
+use std::ffi::{CStr, CString};
 use std::ptr::{null, null_mut};
 use std::rc::Rc;
 
@@ -686,22 +686,6 @@ fn state_axis(fmu: &'static Fmu, roles: &Roles) -> Vec<Case> {
 
 // ---- 2. the argument axis -------------------------------------------------------------------
 
-/// The value-array functions with an untyped value pointer: (name, is a setter, call).
-type ArrayFn = unsafe fn(&Api, fmi2Component, *const u32, usize, *mut c_void) -> fmi2Status;
-const ARRAY_FUNCTIONS: [(&str, ArrayFn); 8] = [
-    ("fmi2GetReal", |a, c, vr, n, v| unsafe { (a.fmi2GetReal)(c, vr, n, v.cast()) }),
-    ("fmi2GetInteger", |a, c, vr, n, v| unsafe { (a.fmi2GetInteger)(c, vr, n, v.cast()) }),
-    ("fmi2GetBoolean", |a, c, vr, n, v| unsafe { (a.fmi2GetBoolean)(c, vr, n, v.cast()) }),
-    ("fmi2GetString", |a, c, vr, n, v| unsafe { (a.fmi2GetString)(c, vr, n, v.cast()) }),
-    ("fmi2SetReal", |a, c, vr, n, v| unsafe { (a.fmi2SetReal)(c, vr, n, v.cast_const().cast()) }),
-    ("fmi2SetInteger", |a, c, vr, n, v| unsafe { (a.fmi2SetInteger)(c, vr, n, v.cast_const().cast()) }),
-    ("fmi2SetBoolean", |a, c, vr, n, v| unsafe { (a.fmi2SetBoolean)(c, vr, n, v.cast_const().cast()) }),
-    ("fmi2SetString", |a, c, vr, n, v| unsafe { (a.fmi2SetString)(c, vr, n, v.cast_const().cast()) }),
-];
-
-/// Zeroed storage for a few values of any type (0.0, 0, fmi2False, NULL strings).
-#[repr(C, align(8))]
-struct Values([u8; 64]);
 
 /// A valid vr for an array function: a Real one for the Real accessors, the enumeration (or
 /// an unknown vr) for the Integer ones, and an unknown one for Boolean and String (our models

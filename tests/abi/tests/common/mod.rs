@@ -945,3 +945,24 @@ pub fn leak_cycle(fmu: &'static Fmu, k: usize) {
     inst.ok(inst.terminate(), "fmi2Terminate");
     inst.free();
 }
+
+// ---- the value-array functions, for tables of misuse --------------------------------------
+
+/// A value-array function called with an untyped value pointer.
+pub type ArrayFn = unsafe fn(&Api, fmi2Component, *const u32, usize, *mut c_void) -> fmi2Status;
+
+/// The eight get/set functions of FMI 2.0, by name.
+pub const ARRAY_FUNCTIONS: [(&str, ArrayFn); 8] = [
+    ("fmi2GetReal", |a, c, vr, n, v| unsafe { (a.fmi2GetReal)(c, vr, n, v.cast()) }),
+    ("fmi2GetInteger", |a, c, vr, n, v| unsafe { (a.fmi2GetInteger)(c, vr, n, v.cast()) }),
+    ("fmi2GetBoolean", |a, c, vr, n, v| unsafe { (a.fmi2GetBoolean)(c, vr, n, v.cast()) }),
+    ("fmi2GetString", |a, c, vr, n, v| unsafe { (a.fmi2GetString)(c, vr, n, v.cast()) }),
+    ("fmi2SetReal", |a, c, vr, n, v| unsafe { (a.fmi2SetReal)(c, vr, n, v.cast_const().cast()) }),
+    ("fmi2SetInteger", |a, c, vr, n, v| unsafe { (a.fmi2SetInteger)(c, vr, n, v.cast_const().cast()) }),
+    ("fmi2SetBoolean", |a, c, vr, n, v| unsafe { (a.fmi2SetBoolean)(c, vr, n, v.cast_const().cast()) }),
+    ("fmi2SetString", |a, c, vr, n, v| unsafe { (a.fmi2SetString)(c, vr, n, v.cast_const().cast()) }),
+];
+
+/// Zeroed storage for a few values of any type (0.0, 0, fmi2False, NULL strings).
+#[repr(C, align(8))]
+pub struct Values(pub [u8; 64]);
