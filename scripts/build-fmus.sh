@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds the release libraries of every FMU crate and packages them into dist/*.fmu; also builds
-# the co-simulation loop library of the Python master (crate cosim-loop) into
+# the co-simulation loop library of the Python master (crates/cosim-loop) into
 # dist/libcosim_loop.so, where python/flexjoint finds it.
 #
 # The libraries are linked against glibc 2.17's symbol versions (cargo-zigbuild with zig from
@@ -10,11 +10,13 @@
 # FMU_NATIVE_BUILD=1 builds with the host's linker instead (the binaries then need the host's glibc).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-MODELS=(FlexibleJointPlant FlexibleJointController FlexibleJointArm2 FlexibleJointArm2Controller)
-PACKAGES=(-p fmu-plant -p fmu-controller -p fmu-arm2 -p fmu-arm2-controller -p cosim-loop)
 GLIBC=2.17
 ZIGBUILD_VERSION=0.24.1
 TARGET=x86_64-unknown-linux-gnu
+
+# The FMU crates are discovered from their manifests ([package.metadata.fmu]): no list here.
+read -r -a PACKAGES <<< "$(cargo run --quiet -p fmu-pack -- --list-packages)"
+PACKAGES+=(-p cosim-loop)
 
 if [ "${FMU_NATIVE_BUILD:-0}" = "1" ]; then
     cargo build --release --quiet "${PACKAGES[@]}"
@@ -29,7 +31,7 @@ else
         cargo zigbuild --release --quiet --target "$TARGET.$GLIBC" "${PACKAGES[@]}"
     LIB_DIR=target/$TARGET/release
 fi
-cargo run --release --quiet -p fmu-pack -- --lib-dir "$LIB_DIR" "${MODELS[@]}"
+cargo run --release --quiet -p fmu-pack -- --lib-dir "$LIB_DIR" --all
 # Copied to a temporary name and renamed: a process that has the old library loaded keeps it.
 cp "$LIB_DIR/libcosim_loop.so" dist/.libcosim_loop.so.tmp
 mv -f dist/.libcosim_loop.so.tmp dist/libcosim_loop.so

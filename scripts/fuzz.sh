@@ -34,7 +34,9 @@ TARGETS=("$@")
 [ ${#TARGETS[@]} -gt 0 ] || TARGETS=(single_link arm2)
 TRIPLE=x86_64-unknown-linux-gnu
 CARGO_FUZZ_VERSION=0.13.2
-PACKAGES=(-p fmu-plant -p fmu-controller -p fmu-arm2 -p fmu-arm2-controller)
+
+# The FMU crates, from their manifests ([package.metadata.fmu]).
+read -r -a PACKAGES <<< "$(cargo run --quiet -p fmu-pack -- --list-packages)"
 
 if ! cargo +nightly --version >/dev/null 2>&1; then
     echo "[fuzz] cargo +nightly is not available; cargo-fuzz needs a nightly toolchain" >&2

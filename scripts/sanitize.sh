@@ -28,10 +28,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 TARGET=x86_64-unknown-linux-gnu
+# The FMU crates and their identifiers, from their manifests ([package.metadata.fmu]).
+read -r -a PACKAGES <<< "$(cargo run --quiet -p fmu-pack -- --list-packages)"
+read -r -a FMUS <<< "$(cargo run --quiet -p fmu-pack -- --list-identifiers)"
 export CARGO_TARGET_DIR="$PWD/target/asan"
 LIB_DIR="$CARGO_TARGET_DIR/$TARGET/debug"
-FMUS=(FlexibleJointPlant FlexibleJointController FlexibleJointArm2 FlexibleJointArm2Controller)
-PACKAGES=(-p fmu-plant -p fmu-controller -p fmu-arm2 -p fmu-arm2-controller)
 
 if ! cargo +nightly --version >/dev/null 2>&1; then
     echo "[sanitize] cargo +nightly is not available; -Zsanitizer needs a nightly toolchain" >&2

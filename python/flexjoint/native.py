@@ -3,7 +3,7 @@
 fmpy keeps doing what it is for (reading the model description, loading the binary,
 instantiating, initializing, FMU states); the library only runs the fixed-step Gauss-Seidel loop
 over the components and fmi2 functions fmpy holds (``FMU2Slave.component``, ``FMU2Slave.dll``).
-Its C ABI is documented in cosim-loop/include/cosim_loop.h; a wiring is a list of ops, each an
+Its C ABI is documented in crates/cosim-loop/include/cosim_loop.h; a wiring is a list of ops, each an
 fmi2GetReal into or an fmi2SetReal from a slice of the current row of a numpy buffer.
 
 The library is built by scripts/build-fmus.sh (and so by scripts/run.sh) into dist/. Which loop

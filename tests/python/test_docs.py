@@ -21,11 +21,15 @@ def test_variables_page_is_generated_from_the_committed_descriptions():
 
 def test_variables_page_lists_every_variable_of_every_fmu():
     page = (ROOT / "docs" / "variables.md").read_text(encoding="utf-8")
-    for xml in sorted((ROOT / "modelDescription").glob("*.xml")):
-        names = re.findall(r'<ScalarVariable name="([^"]+)"', xml.read_text(encoding="utf-8"))
-        section = page.split(f"## {xml.stem}\n", 1)[1].split("\n## ", 1)[0]
+    descriptions = sorted((ROOT / "fmus").glob("*/modelDescription.xml"))
+    assert descriptions, "no committed model description under fmus/"
+    for xml in descriptions:
+        text = xml.read_text(encoding="utf-8")
+        model = re.search(r'modelName="([^"]+)"', text).group(1)
+        names = re.findall(r'<ScalarVariable name="([^"]+)"', text)
+        section = page.split(f"## {model}\n", 1)[1].split("\n## ", 1)[0]
         missing = [n for n in names if f"| `{n}` |" not in section]
-        assert names and not missing, f"{xml.stem}: {missing}"
+        assert names and not missing, f"{model}: {missing}"
 
 
 def test_cited_sections_of_the_model_page_exist():

@@ -460,7 +460,7 @@ def test_a_missing_library_is_told_and_the_fallback_only_taken_when_asked(
 def test_the_library_checks_its_abi_against_the_header(repo_root):
     lib = native.library()
     assert native.find_library() == repo_root / "dist" / native.LIBRARY_NAME
-    header = (repo_root / "cosim-loop" / "include" / "cosim_loop.h").read_text()
+    header = (repo_root / "crates" / "cosim-loop" / "include" / "cosim_loop.h").read_text()
     defines = {m[1]: int(m[2]) for m in re.finditer(r"#define (COSIM_\w+) \(?(-?\d+)\)?", header)}
     assert defines["COSIM_ABI_VERSION"] == native.ABI_VERSION == lib.cosim_abi_version()
     assert (defines["COSIM_OP_GET"], defines["COSIM_OP_SET"]) == (native.OP_GET, native.OP_SET)

@@ -25,7 +25,11 @@ def test_archive_layout_is_deterministic_and_standard(model):
             assert i.date_time == (1980, 1, 1, 0, 0, 0), f"{i.filename}: fixed timestamp"
         xml = z.read("modelDescription.xml").decode()
         doc = z.read("documentation/index.html").decode()
-    committed = (REPO_ROOT / "modelDescription" / f"{model}.xml").read_text()
+    committed = next(
+        p.read_text()
+        for p in (REPO_ROOT / "fmus").glob("*/modelDescription.xml")
+        if f'modelName="{model}"' in p.read_text()
+    )
     assert xml == committed, "the archive's modelDescription.xml is the committed one"
     assert f'modelIdentifier="{model}"' in xml
     assert "<table>" in doc and ("<h2>Equations</h2>" in doc or "<h2>Law" in doc), (

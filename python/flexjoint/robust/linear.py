@@ -54,7 +54,7 @@ ALL_GAINS = {
     SMC: ("kp_s", "kv_s", "gamma0", "gamma1", "gamma2", "phi", "K2"),
 }
 TUNED_GAINS = {NDC: ("Kp", "Ki", "Kd", "Kn", "beta"), PPI: ("kpp", "kvp", "kvi"), SMC: ("kp_s", "kv_s", "gamma0", "K2")}
-FMU_DEFAULTS = {  # the controller FMU's start values (modelDescription/FlexibleJointController.xml)
+FMU_DEFAULTS = {  # the controller FMU's start values (fmus/controller/modelDescription.xml)
     NDC: {"Kp": 11.237, "Ki": 5.503, "Kd": -0.436, "Kn": 0.467, "beta": -50.553},
     PPI: {"kpp": 33.453, "kvp": 0.183, "kvi": 0.432, "kvff": 0.0},
     SMC: {"kp_s": 2.0, "kv_s": 0.1, "gamma0": 0.05, "gamma1": 0.0, "gamma2": 0.0, "phi": 0.0, "K2": 0.1},

@@ -350,7 +350,8 @@ fn differences_from_the_header(source: &str) -> Vec<String> {
 }
 
 fn export_fmu_source() -> String {
-    std::fs::read_to_string(workspace_root().join("fmu-framework/src/lib.rs")).expect("fmu-framework/src/lib.rs")
+    std::fs::read_to_string(workspace_root().join("crates/fmu-framework/src/lib.rs"))
+        .expect("crates/fmu-framework/src/lib.rs")
 }
 
 #[test]

@@ -123,33 +123,12 @@ pub fn library_file_name(model: &str) -> String {
     format!("{}{model}{}", env::consts::DLL_PREFIX, env::consts::DLL_SUFFIX)
 }
 
-/// The `[section]` of a Cargo.toml, as its `key = "value"` pairs (enough for `name`).
-fn toml_section(text: &str, section: &str) -> HashMap<String, String> {
-    let mut inside = false;
-    let mut pairs = HashMap::new();
-    for line in text.lines().map(str::trim) {
-        if line.starts_with('[') {
-            inside = line == format!("[{section}]");
-        } else if let (true, Some((key, value))) = (inside, line.split_once('=')) {
-            pairs.insert(key.trim().to_string(), value.trim().trim_matches('"').to_string());
-        }
-    }
-    pairs
-}
-
-/// The workspace member whose `[lib] name` is the model identifier: (package name, directory).
+/// The registered FMU whose model identifier is `model`: (package name, directory).
 fn package_of(model: &str) -> (String, PathBuf) {
-    let root = workspace_root();
-    let manifest = std::fs::read_to_string(root.join("Cargo.toml")).expect("workspace Cargo.toml");
-    let members_line = manifest.lines().find(|l| l.trim_start().starts_with("members")).expect("members list");
-    for member in members_line.split('"').skip(1).step_by(2) {
-        let dir = root.join(member);
-        let Ok(text) = std::fs::read_to_string(dir.join("Cargo.toml")) else { continue };
-        if toml_section(&text, "lib").get("name").map(String::as_str) == Some(model) {
-            return (toml_section(&text, "package")["name"].clone(), dir);
-        }
-    }
-    panic!("no workspace member builds a library named {model}");
+    let fmus = fmu_registry::discover(&workspace_root()).expect("the FMU registry");
+    let fmu = fmus.into_iter().find(|f| f.identifier == model);
+    let fmu = fmu.unwrap_or_else(|| panic!("no crate registers the FMU {model} ([package.metadata.fmu])"));
+    (fmu.package, fmu.dir)
 }
 
 fn newest_source(dirs: &[PathBuf]) -> SystemTime {
@@ -188,7 +167,9 @@ fn locate_or_build(model: &str) -> PathBuf {
         return path;
     }
     let (package, package_dir) = package_of(model);
-    let sources = newest_source(&[package_dir, workspace_root().join("fmu-framework")]);
+    // The FMU's own crate and every shared crate it may build on (framework, physics).
+    let shared = std::fs::read_dir(workspace_root().join("crates")).expect("crates/").flatten().map(|e| e.path());
+    let sources = newest_source(&std::iter::once(package_dir).chain(shared).collect::<Vec<_>>());
     // The profile of this test build first: `cargo test --release` measures release FMUs.
     let profiles = if cfg!(debug_assertions) { ["debug", "release"] } else { ["release", "debug"] };
     let candidates = profiles.map(|profile| target_dir().join(profile).join(&file));

@@ -1,0 +1,277 @@
+//! The two-mass model of a flexible joint and its integration between communication points.
+//!
+//! States x = (θ_l, ω_l, θ_m, ω_m):
+//!
+//! ```text
+//! J_l ω_l' = K(θ_m − θ_l) + C(ω_m − ω_l) − m·g·(d/2)·sin θ_l − τ_l
+//! J_m ω_m' = τ_m − K(θ_m − θ_l) − C(ω_m − ω_l)
+//! ```
+
+use fmu_framework::ode::{self, Ode, Seed, Solver};
+
+pub use physics::single_link::Params;
+
+use crate::variables::vr;
+use fmu_framework::{Experiment, Model, ModelError};
+
+/// The plant FMU's model: inputs, parameters, state, and integrator memory.
+#[derive(Clone, Debug, Default)]
+pub struct Plant {
+    pub tau_m: f64,
+    pub tau_l: f64,
+    /// (θ_l, ω_l, θ_m, ω_m): the state and four of the outputs.
+    pub x: [f64; 4],
+    pub tau_s: f64,
+    /// dx/dt at the current state and inputs (the `der(...)` variables).
+    pub dx: [f64; 4],
+    pub p: Params,
+    /// Initial state (θ_l, ω_l, θ_m, ω_m).
+    pub x_start: [f64; 4],
+    solver: Solver,
+}
+
+impl Model for Plant {
+    const NAME: &'static str = "FlexibleJointPlant";
+    /// Both interfaces from the one ODE, with its exact Jacobian.
+    const CAPABILITIES: fmu_framework::Capabilities = fmu_framework::Capabilities::ODE;
+    const DESCRIPTION: &'static str =
+        "Single-link robot arm with a flexible joint: two-mass model (motor and link inertia, shaft stiffness and damping, gravity, load torque)";
+
+    fn variables() -> &'static [fmu_framework::Variable<Self>] {
+        &crate::variables::VARIABLES
+    }
+
+    fn initialize(&mut self, experiment: &Experiment) -> Result<(), ModelError> {
+        self.x = self.x_start;
+        ode::start(self, experiment);
+        Ok(())
+    }
+
+    /// The plant is autonomous: its derivatives do not depend on time.
+    fn update_outputs(&mut self) {
+        self.tau_s = self.p.shaft_torque(&self.x);
+        self.dx = Ode::derivatives(self, 0.0, &self.x);
+    }
+
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), ModelError> {
+        ode::step(self, t, h)
+    }
+
+    fn save_internal(&self, out: &mut Vec<f64>) {
+        ode::save_internal(self, out);
+    }
+
+    fn restore_internal(&mut self, values: &[f64]) -> Result<(), ModelError> {
+        ode::restore_internal(self, values)
+    }
+}
+
+impl Ode<4> for Plant {
+    fn state(&self) -> [f64; 4] {
+        self.x
+    }
+
+    fn set_state(&mut self, x: [f64; 4]) {
+        self.x = x;
+    }
+
+    fn derivatives(&self, _t: f64, x: &[f64; 4]) -> [f64; 4] {
+        self.p.derivatives(x, self.tau_m, self.tau_l)
+    }
+
+    /// J_f · seed, with the seed's components along τ_m, τ_l, C and m_link.
+    fn derivatives_direction(&self, _t: f64, x: &[f64; 4], seed: &Seed<'_, 4>) -> [f64; 4] {
+        let (a, b) = self.p.jacobian(x);
+        let dp = self.p.parameter_jacobian(x);
+        let du = [seed.of(vr::TAU_M), seed.of(vr::TAU_L)];
+        let dq = [seed.of(vr::C), seed.of(vr::M_LINK)];
+        std::array::from_fn(|i| {
+            (0..4).map(|j| a[i][j] * seed.x[j]).sum::<f64>()
+                + (0..2).map(|j| b[i][j] * du[j] + dp[i][j] * dq[j]).sum::<f64>()
+        })
+    }
+
+    /// The outputs are the states and τ_s = K(θ_m − θ_l) + C(ω_m − ω_l).
+    fn output_direction(&self, _t: f64, x: &[f64; 4], seed: &Seed<'_, 4>, output: u32) -> f64 {
+        let s = &seed.x;
+        match output {
+            vr::THETA_L => s[0],
+            vr::OMEGA_L => s[1],
+            vr::THETA_M => s[2],
+            vr::OMEGA_M => s[3],
+            vr::TAU_S => self.p.k * (s[2] - s[0]) + self.p.c * (s[3] - s[1]) + (x[3] - x[1]) * seed.of(vr::C),
+            _ => unreachable!("vr {output} is not an output of the plant"),
+        }
+    }
+
+    fn solver(&self) -> &Solver {
+        &self.solver
+    }
+
+    fn solver_mut(&mut self) -> &mut Solver {
+        &mut self.solver
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn plant_with(p: Params, x0: [f64; 4]) -> Plant {
+        let mut plant = Plant { p, x_start: x0, ..Plant::default() };
+        plant.initialize(&Experiment { start_time: 0.0, tolerance: Some(1e-12) }).unwrap();
+        plant
+    }
+
+    #[test]
+    fn resonance_of_table_1_is_18_57_hz() {
+        let f = Params::TABLE_1.resonance_hz();
+        assert!((f - 18.57).abs() < 0.005, "resonance {f} Hz");
+    }
+
+    #[test]
+    fn linearisation_oscillates_at_the_resonance() {
+        // With no input and no damping, a twisted shaft oscillates at the resonance around a
+        // fixed centre of mass: the deflection crosses zero every half period.
+        let p = Params::TABLE_1;
+        let mut plant = plant_with(p, [0.0, 0.0, 0.01, 0.0]);
+        let h = 1e-5;
+        let mut crossings = Vec::new();
+        let mut prev = plant.x[2] - plant.x[0];
+        for k in 0..20_000 {
+            plant.do_step(k as f64 * h, h).unwrap();
+            let d = plant.x[2] - plant.x[0];
+            if prev.signum() != d.signum() {
+                crossings.push(k as f64 * h);
+            }
+            prev = d;
+        }
+        let periods = (crossings.len() - 1) as f64 / 2.0;
+        let f = periods / (crossings.last().unwrap() - crossings[0]);
+        assert!((f - p.resonance_hz()).abs() < 0.01, "measured {f} Hz, expected {}", p.resonance_hz());
+    }
+
+    #[test]
+    fn energy_is_conserved_without_damping_and_input() {
+        for m_link in [0.0, 0.8] {
+            let p = Params { m_link, ..Params::TABLE_1 };
+            let mut plant = plant_with(p, [0.4, -1.0, 0.5, 2.0]);
+            let e0 = p.energy(&plant.x);
+            for k in 0..2000 {
+                plant.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+            }
+            let e1 = p.energy(&plant.x);
+            assert!(((e1 - e0) / e0).abs() < 1e-9, "energy {e0} → {e1} (m_link = {m_link})");
+        }
+    }
+
+    #[test]
+    fn damping_dissipates_energy() {
+        let p = Params { c: 0.01, ..Params::TABLE_1 };
+        let mut plant = plant_with(p, [0.0, 0.0, 0.05, 0.0]);
+        let e0 = p.energy(&plant.x);
+        let mut last = e0;
+        for k in 0..500 {
+            plant.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+            let e = p.energy(&plant.x);
+            assert!(e <= last * (1.0 + 1e-12), "energy rose from {last} to {e}");
+            last = e;
+        }
+        assert!(last < 0.5 * e0);
+    }
+
+    #[test]
+    fn static_equilibrium_under_gravity_and_torque() {
+        // Holding torque m g d/2 sin θ at θ_l = θ: nothing moves, the shaft carries the load.
+        let p = Params { m_link: 1.0, ..Params::TABLE_1 };
+        let theta: f64 = 0.3;
+        let hold = p.gravity_torque() * theta.sin();
+        let x = [theta, 0.0, theta + hold / p.k, 0.0];
+        let dx = p.derivatives(&x, hold, 0.0);
+        assert!(dx.iter().all(|v| v.abs() < 1e-12), "{dx:?}");
+        assert!((p.shaft_torque(&x) - hold).abs() < 1e-15);
+    }
+
+    #[test]
+    fn load_torque_opposes_the_link() {
+        let dx = Params::TABLE_1.derivatives(&[0.0; 4], 0.0, 0.1);
+        assert!(dx[1] < 0.0 && dx[3] == 0.0);
+    }
+
+    /// Central differences of `derivatives` against the analytic Jacobian, with and without
+    /// gravity and damping, at states away from equilibrium.
+    #[test]
+    fn jacobian_matches_finite_differences() {
+        for (m_link, c) in [(0.0, 0.0), (0.7, 0.02)] {
+            let p = Params { m_link, c, ..Params::TABLE_1 };
+            let x = [0.4, -1.3, 0.9, 2.1];
+            let (u, tl) = (0.3, -0.2);
+            let (a, b) = p.jacobian(&x);
+            let dp = p.parameter_jacobian(&x);
+            let eps = 1e-6;
+            let close = |analytic: f64, fd: f64| (analytic - fd).abs() <= 1e-7 * analytic.abs().max(1.0);
+            for j in 0..4 {
+                let (mut up, mut down) = (x, x);
+                up[j] += eps;
+                down[j] -= eps;
+                let (fu, fdn) = (p.derivatives(&up, u, tl), p.derivatives(&down, u, tl));
+                for i in 0..4 {
+                    let fd = (fu[i] - fdn[i]) / (2.0 * eps);
+                    assert!(close(a[i][j], fd), "A[{i}][{j}] = {} vs {fd} (m_link {m_link})", a[i][j]);
+                }
+            }
+            for (j, (du, dl)) in [(eps, 0.0), (0.0, eps)].into_iter().enumerate() {
+                let (fu, fdn) = (p.derivatives(&x, u + du, tl + dl), p.derivatives(&x, u - du, tl - dl));
+                for i in 0..4 {
+                    assert!(close(b[i][j], (fu[i] - fdn[i]) / (2.0 * eps)), "B[{i}][{j}]");
+                }
+            }
+            for j in 0..2 {
+                let nudged = |by: f64| {
+                    let mut q = p;
+                    if j == 0 {
+                        q.c += by
+                    } else {
+                        q.m_link += by
+                    }
+                    q.derivatives(&x, u, tl)
+                };
+                let (fu, fdn) = (nudged(eps), nudged(-eps));
+                for (i, row) in dp.iter().enumerate() {
+                    assert!(close(row[j], (fu[i] - fdn[i]) / (2.0 * eps)), "dP[{i}][{j}]");
+                }
+            }
+        }
+    }
+
+    /// Without gravity the plant is linear: the Jacobian is the closed-form A, B, exactly.
+    #[test]
+    fn linear_plant_jacobian_is_the_closed_form() {
+        let p = Params { c: 0.01, ..Params::TABLE_1 };
+        let (a, b) = p.jacobian(&[0.3, 1.0, -0.2, 4.0]);
+        let (k, c, jl, jm) = (p.k, p.c, p.j_l, p.j_m);
+        assert_eq!(
+            a,
+            [
+                [0.0, 1.0, 0.0, 0.0],
+                [-k / jl, -c / jl, k / jl, c / jl],
+                [0.0, 0.0, 0.0, 1.0],
+                [k / jm, c / jm, -k / jm, -c / jm]
+            ]
+        );
+        assert_eq!(b, [[0.0, 0.0], [0.0, -1.0 / jl], [0.0, 0.0], [1.0 / jm, 0.0]]);
+    }
+
+    #[test]
+    fn internal_state_round_trip() {
+        let mut plant = plant_with(Params::TABLE_1, [0.0; 4]);
+        plant.tau_m = 0.1;
+        plant.do_step(0.0, 1e-3).unwrap();
+        let mut v = Vec::new();
+        plant.save_internal(&mut v);
+        let mut other = Plant::default();
+        other.restore_internal(&v).unwrap();
+        assert_eq!(other.solver, plant.solver);
+        assert!(other.restore_internal(&v[..2]).is_err());
+    }
+}

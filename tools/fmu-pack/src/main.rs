@@ -1,0 +1,221 @@
+//! `fmu-pack [--lib-dir DIR] (--all | <ModelIdentifier>...)`: writes `dist/<ModelIdentifier>.fmu`
+//! for each registered FMU (or those named) from `DIR/lib<ModelIdentifier>.so` (default
+//! `target/release`, relative to the workspace). `fmu-pack --list-packages` prints
+//! `-p <package>` for every FMU crate, for `cargo build`, and `--list-identifiers` their model
+//! identifiers. The FMUs are those the crate
+//! manifests register (crates/fmu-registry).
+//!
+//! The model description is taken from the shared library itself (its exported
+//! `fmu_framework_model_description`), so the archive's XML and binary cannot disagree; it must
+//! also equal the committed `modelDescription.xml` beside the FMU's code. The archive is
+//! deterministic: entries sorted, fixed timestamps and permissions, forward slashes, no `./`.
+
+use std::collections::BTreeMap;
+use std::ffi::{c_char, CStr};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use fmu_registry::FmuCrate;
+use quick_xml::events::Event;
+use zip::write::SimpleFileOptions;
+use zip::{CompressionMethod, DateTime, ZipWriter};
+
+fn workspace_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..").canonicalize().expect("workspace root")
+}
+
+/// The model description compiled into a built FMU library.
+fn description_from_library(library: &Path) -> Result<String, String> {
+    // SAFETY: the library is one of ours, built by this workspace; loading it runs no
+    // initializers beyond Rust's own, and the symbol has the signature the framework exports.
+    unsafe {
+        let lib = libloading::Library::new(library).map_err(|e| format!("cannot load {}: {e}", library.display()))?;
+        let f: libloading::Symbol<unsafe extern "C" fn() -> *const c_char> = lib
+            .get(b"fmu_framework_model_description\0")
+            .map_err(|e| format!("{} exports no model description: {e}", library.display()))?;
+        let p = f();
+        if p.is_null() {
+            return Err("the library returned no model description".into());
+        }
+        Ok(CStr::from_ptr(p).to_string_lossy().into_owned())
+    }
+}
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+}
+
+/// One row of the documentation's variable table, read back from the XML.
+#[derive(Default)]
+struct Row {
+    attrs: BTreeMap<String, String>,
+}
+
+fn variables(xml: &str) -> Result<Vec<Row>, String> {
+    let mut reader = quick_xml::Reader::from_str(xml);
+    let mut rows = Vec::new();
+    let mut current: Option<Row> = None;
+    loop {
+        match reader.read_event().map_err(|e| format!("model description: {e}"))? {
+            Event::Start(e) | Event::Empty(e) => {
+                let name = e.name().into_inner().to_owned();
+                let attrs = e.attributes().filter_map(Result::ok).map(|a| {
+                    let key = a.key.into_inner().to_owned();
+                    let value = a
+                        .normalized_value(quick_xml::XmlVersion::Implicit1_0)
+                        .map(|v| v.into_owned())
+                        .unwrap_or_default();
+                    (key, value)
+                });
+                if name == "ScalarVariable" {
+                    current = Some(Row { attrs: attrs.collect() });
+                } else if let Some(row) = current.as_mut() {
+                    if name == "Real" || name == "Enumeration" {
+                        row.attrs.extend(attrs);
+                    }
+                }
+            }
+            Event::End(e) if e.name().into_inner() == "ScalarVariable" => rows.extend(current.take()),
+            Event::Eof => break,
+            _ => {}
+        }
+    }
+    Ok(rows)
+}
+
+fn documentation(model: &str, xml: &str, equations: &str) -> Result<String, String> {
+    let mut table = String::new();
+    for row in variables(xml)? {
+        let get = |k: &str| escape(row.attrs.get(k).map(String::as_str).unwrap_or(""));
+        let unit = if row.attrs.contains_key("unit") { get("unit") } else { get("declaredType") };
+        table.push_str(&format!(
+            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            get("name"),
+            get("valueReference"),
+            get("causality"),
+            get("variability"),
+            unit,
+            get("start"),
+            get("min"),
+            get("max"),
+            get("description")
+        ));
+    }
+    Ok(format!(
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head><meta charset=\"utf-8\"><title>{model}</title>\n\
+<style>body{{font-family:sans-serif;max-width:60em;margin:2em auto;line-height:1.4}}\
+table{{border-collapse:collapse}}td,th{{border:1px solid #bbb;padding:0.2em 0.5em;text-align:left}}\
+pre{{background:#f4f4f4;padding:0.6em}}</style></head>\n<body>\n<h1>{model}</h1>\n{equations}\n\
+<h2>Variables</h2>\n<table>\n<tr><th>name</th><th>vr</th><th>causality</th><th>variability</th><th>unit</th>\
+<th>start</th><th>min</th><th>max</th><th>description</th></tr>\n{table}</table>\n\
+<p>FMI 2.0 Co-Simulation, generated by the fmu-framework from the model's variable table.</p>\n</body>\n</html>\n"
+    ))
+}
+
+fn pack(root: &Path, lib_dir: &Path, fmu: &FmuCrate) -> Result<PathBuf, String> {
+    let model = fmu.identifier.as_str();
+    let library = root.join(lib_dir).join(format!("lib{model}.so"));
+    let xml = description_from_library(&library)?;
+    let committed_path = fmu.model_description();
+    let committed = std::fs::read_to_string(&committed_path).unwrap_or_default();
+    if committed != xml {
+        return Err(format!(
+            "{} differs from the description built into {} (run UPDATE_MODEL_DESCRIPTIONS=1 cargo test)",
+            committed_path.display(),
+            library.display()
+        ));
+    }
+    let crate_dir = &fmu.dir;
+    let equations = std::fs::read_to_string(crate_dir.join("documentation.html"))
+        .map_err(|e| format!("{}: {e}", crate_dir.join("documentation.html").display()))?;
+    let binary = std::fs::read(&library).map_err(|e| e.to_string())?;
+
+    let mut entries: BTreeMap<String, (Vec<u8>, u32)> = BTreeMap::new();
+    entries.insert("modelDescription.xml".into(), (xml.clone().into_bytes(), 0o644));
+    entries.insert(format!("binaries/linux64/{model}.so"), (binary, 0o755));
+    entries.insert("documentation/index.html".into(), (documentation(model, &xml, &equations)?.into_bytes(), 0o644));
+
+    let dist = root.join("dist");
+    std::fs::create_dir_all(&dist).map_err(|e| e.to_string())?;
+    let out = dist.join(format!("{model}.fmu"));
+    let file = std::fs::File::create(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let mut zip = ZipWriter::new(file);
+    for (name, (bytes, mode)) in &entries {
+        let options = SimpleFileOptions::default()
+            .compression_method(CompressionMethod::Deflated)
+            .last_modified_time(DateTime::default())
+            .unix_permissions(*mode);
+        zip.start_file(name.as_str(), options).map_err(|e| e.to_string())?;
+        zip.write_all(bytes).map_err(|e| e.to_string())?;
+    }
+    zip.finish().map_err(|e| e.to_string())?;
+    Ok(out)
+}
+
+fn main() -> ExitCode {
+    let mut args: Vec<String> = std::env::args().skip(1).collect();
+    let mut lib_dir = PathBuf::from("target/release");
+    if let Some(i) = args.iter().position(|a| a == "--lib-dir") {
+        if i + 1 >= args.len() {
+            eprintln!("fmu-pack: --lib-dir needs a directory");
+            return ExitCode::from(2);
+        }
+        lib_dir = PathBuf::from(args.remove(i + 1));
+        args.remove(i);
+    }
+    let root = workspace_root();
+    let registered = match fmu_registry::discover(&root) {
+        Ok(fmus) if !fmus.is_empty() => fmus,
+        Ok(_) => {
+            eprintln!("fmu-pack: no crate registers an FMU ([package.metadata.fmu])");
+            return ExitCode::FAILURE;
+        }
+        Err(e) => {
+            eprintln!("fmu-pack: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
+    let chosen: Vec<&FmuCrate> = match args.iter().map(String::as_str).collect::<Vec<_>>()[..] {
+        ["--list-packages"] => {
+            let packages: Vec<String> = registered.iter().map(|f| format!("-p {}", f.package)).collect();
+            println!("{}", packages.join(" "));
+            return ExitCode::SUCCESS;
+        }
+        ["--list-identifiers"] => {
+            let identifiers: Vec<&str> = registered.iter().map(|f| f.identifier.as_str()).collect();
+            println!("{}", identifiers.join(" "));
+            return ExitCode::SUCCESS;
+        }
+        ["--all"] => registered.iter().collect(),
+        [] => {
+            eprintln!(
+                "usage: fmu-pack [--lib-dir DIR] (--all | --list-packages | --list-identifiers | <ModelIdentifier>...)"
+            );
+            return ExitCode::from(2);
+        }
+        ref names => {
+            let mut chosen = Vec::new();
+            for name in names {
+                match registered.iter().find(|f| f.identifier == *name) {
+                    Some(fmu) => chosen.push(fmu),
+                    None => {
+                        eprintln!("fmu-pack: {name} is not a registered FMU");
+                        return ExitCode::FAILURE;
+                    }
+                }
+            }
+            chosen
+        }
+    };
+    for fmu in chosen {
+        match pack(&root, &lib_dir, fmu) {
+            Ok(path) => println!("wrote {}", path.strip_prefix(&root).unwrap_or(&path).display()),
+            Err(e) => {
+                eprintln!("fmu-pack: {}: {e}", fmu.identifier);
+                return ExitCode::FAILURE;
+            }
+        }
+    }
+    ExitCode::SUCCESS
+}
