@@ -44,7 +44,7 @@ fn life_cycle(inst: &Instance) -> Vec<(f64, Vec<f64>)> {
 #[test]
 fn model_description_is_the_documented_interface() {
     let fmu = plant();
-    let committed = std::fs::read_to_string(workspace_root().join("modelDescription").join(format!("{PLANT}.xml")))
+    let committed = std::fs::read_to_string(workspace_root().join("fmus/plant/modelDescription.xml"))
         .expect("committed model description");
     assert!(fmu.xml == committed, "the binary exports a model description that differs from the committed file");
     assert!(fmu.guid.starts_with('{') && fmu.guid.ends_with('}') && fmu.guid.len() == 38, "GUID {}", fmu.guid);
