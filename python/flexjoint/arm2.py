@@ -32,11 +32,7 @@ import numpy as np
 
 from .fmu import FmuError, Slave
 from .native import FMU_ERROR, FN_DO_STEP, STOPPED, NativeLoop, resolve_engine
-
-ROOT = Path(__file__).resolve().parents[2]
-DIST = ROOT / "dist"
-ARM_FMU = DIST / "FlexibleJointArm2.fmu"
-CONTROLLER_FMU = DIST / "FlexibleJointArm2Controller.fmu"
+from .paths import ARM2_CONTROLLER_FMU, ARM2_FMU
 
 HANGING = (-math.pi / 2, 0.0)
 
@@ -157,7 +153,10 @@ class Arm2Loop:
     """
 
     def __init__(
-        self, arm_fmu: str | Path = ARM_FMU, controller_fmu: str | Path = CONTROLLER_FMU, engine: str | None = None
+        self,
+        arm_fmu: str | Path = ARM2_FMU,
+        controller_fmu: str | Path = ARM2_CONTROLLER_FMU,
+        engine: str | None = None,
     ):
         self.engine = engine
         self.arm = Slave(arm_fmu, "arm2")

@@ -19,11 +19,10 @@ import time
 import zipfile
 from pathlib import Path
 
-from .master import DIST, ROOT, ClosedLoop
+from .master import ClosedLoop
 from .paper import NDC, TABLE_2
+from .paths import CONTROLLER_FMU, PLANT_FMU, ROOT
 from .references import Step
-
-PLANT_FMU, CONTROLLER_FMU = DIST / "FlexibleJointPlant.fmu", DIST / "FlexibleJointController.fmu"
 
 
 def _time(fn) -> float:

@@ -82,9 +82,9 @@ def _base_gains(a, source: str) -> dict:
 
 
 def _print_json(obj) -> None:
-    from .report import _clean
+    from .formatting import json_clean
 
-    print(json.dumps(_clean(obj), indent=1))
+    print(json.dumps(json_clean(obj), indent=1))
 
 
 def cmd_simulate(a) -> int:
@@ -141,9 +141,9 @@ def cmd_tune(a) -> int:
         "long_run": row["stability"]["long_run"],
     }
     if a.json:
-        from .report import _clean
+        from .formatting import json_clean
 
-        Path(a.json).write_text(json.dumps(_clean({**out, "history": result.history}), indent=1))
+        Path(a.json).write_text(json.dumps(json_clean({**out, "history": result.history}), indent=1))
     _print_json(out)
     return 0
 

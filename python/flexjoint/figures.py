@@ -6,6 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .formatting import pick
 from .paper import CONTROLLERS, LABEL, PAPER_TABLE
 
 
@@ -20,17 +21,6 @@ def _decorate(ax, ylabel=None, xlabel=None, title=None, legend=False) -> None:
     if legend:
         ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
-
-
-def _pick(rows: list[dict], experiment: str, controller: str, gain_set: str) -> dict | None:
-    return next(
-        (
-            r
-            for r in rows
-            if r["experiment"] == experiment and r["controller"] == controller and r["gain_set"] == gain_set
-        ),
-        None,
-    )
 
 
 def write_figures(out: Path, results: list[dict], best_stable) -> list[str]:
@@ -48,7 +38,7 @@ def write_figures(out: Path, results: list[dict], best_stable) -> list[str]:
     def sets(kind):
         chosen = []
         for ctl in CONTROLLERS:
-            p = _pick(rows, kind, ctl, "paper")
+            p = pick(rows, kind, ctl, "paper")
             if p:
                 chosen.append((f"{LABEL[ctl]}, {PAPER_TABLE[kind]}", by_id[p["id"]]))
             b = best_stable(rows, kind, ctl)

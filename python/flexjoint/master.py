@@ -20,9 +20,7 @@ import numpy as np
 
 from .fmu import FmuError, Slave
 from .native import FMU_ERROR, NativeLoop, resolve_engine
-
-ROOT = Path(__file__).resolve().parents[2]
-DIST = ROOT / "dist"
+from .paths import CONTROLLER_FMU, PLANT_FMU
 
 _ROW = 8  # doubles per communication point in the hot loop's buffer
 
@@ -78,8 +76,8 @@ class ClosedLoop:
 
     def __init__(
         self,
-        plant_fmu: str | Path = DIST / "FlexibleJointPlant.fmu",
-        controller_fmu: str | Path = DIST / "FlexibleJointController.fmu",
+        plant_fmu: str | Path = PLANT_FMU,
+        controller_fmu: str | Path = CONTROLLER_FMU,
         reuse: str = "state",
         engine: str | None = None,
     ):

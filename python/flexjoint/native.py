@@ -39,11 +39,11 @@ from pathlib import Path
 import numpy as np
 
 from .fmu import Slave
+from .paths import DIST
 
 LIBRARY_NAME = "libcosim_loop.so"
-ROOT = Path(__file__).resolve().parents[2]
 # Next to the package first (an installed copy), then the build output of scripts/build-fmus.sh.
-SEARCH_PATH = (Path(__file__).resolve().parent / LIBRARY_NAME, ROOT / "dist" / LIBRARY_NAME)
+SEARCH_PATH = (Path(__file__).resolve().parent / LIBRARY_NAME, DIST / LIBRARY_NAME)
 ABI_VERSION = 1
 ENGINES = ("native", "python", "auto")
 

@@ -46,3 +46,13 @@ SIMPLEX_FLOOR = {
     "kvi": 0.05,
     "kvff": 0.1,
 }
+
+# The reproduction's gain sets: id → description, in the order of the report's tables.
+GAIN_SETS = {
+    "paper": "paper's gains",
+    "nm-paper": "Nelder-Mead from the paper's gains",
+    "nm-generic": "Nelder-Mead from a generic start",
+    "nm-paper-stable": "stability-aware Nelder-Mead from the paper's gains",
+    "nm-generic-stable": "stability-aware Nelder-Mead from a generic start",
+    "nm-paper-stable-kvff": "stability-aware Nelder-Mead from the paper's gains, kvff tuned too",
+}

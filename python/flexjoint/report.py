@@ -11,8 +11,8 @@ from pathlib import Path
 import numpy as np
 
 from .figures import write_figures
-from .paper import ALL_GAIN_NAMES, CONTROLLERS, LABEL, NDC, PAPER_TABLE, PLANT, PPI
-from .reproduce import GAIN_SETS
+from .formatting import fmt, json_clean, markdown_table, pick
+from .paper import ALL_GAIN_NAMES, CONTROLLERS, GAIN_SETS, LABEL, NDC, PAPER_TABLE, PLANT, PPI
 
 SUMMARY_KEYS = (
     "controller",
@@ -31,41 +31,6 @@ CLAIM_OVERSHOOT_POINTS = 11.4
 
 
 # ---- small helpers ---------------------------------------------------------------------------
-
-
-def _clean(x):
-    """JSON-safe: inf/nan → None (with the reason kept elsewhere), numpy → Python."""
-    if isinstance(x, dict):
-        return {k: _clean(v) for k, v in x.items()}
-    if isinstance(x, (list, tuple)):
-        return [_clean(v) for v in x]
-    if isinstance(x, (np.floating, float)):
-        return float(x) if math.isfinite(x) else None
-    if isinstance(x, np.integer):
-        return int(x)
-    if isinstance(x, np.bool_):
-        return bool(x)
-    return x
-
-
-def fmt(x, digits: int = 4, scale: float = 1.0) -> str:
-    if x is None:
-        return "—"
-    if isinstance(x, bool):
-        return "yes" if x else "no"
-    if not math.isfinite(x):
-        return "∞" if x > 0 else "−∞" if x < 0 else "nan"
-    x = x * scale
-    if x != 0 and (abs(x) < 10 ** -(digits - 1) or abs(x) >= 10**6):
-        return f"{x:.{max(1, digits - 1)}e}"
-    return f"{x:.{digits}g}"
-
-
-def _table(header: list[str], rows: list[list[str]]) -> str:
-    def line(cells):
-        return "| " + " | ".join(c.replace("|", "\\|") for c in cells) + " |"
-
-    return "\n".join([line(header), "|" + "|".join("---" for _ in header) + "|"] + [line(r) for r in rows])
 
 
 def fmt_margin(rho: float) -> str:
@@ -99,13 +64,6 @@ def write_csvs(out: Path, results: list[dict]) -> int:
     return count
 
 
-def _pick(rows: list[dict], experiment: str, controller: str, gain_set: str) -> dict | None:
-    for r in rows:
-        if r["experiment"] == experiment and r["controller"] == controller and r["gain_set"] == gain_set:
-            return r
-    return None
-
-
 def best_stable(rows: list[dict], experiment: str, controller: str, exclude=("paper", "nm-paper-stable-kvff")):
     cands = [
         r
@@ -135,7 +93,7 @@ def summary_rows(results: list[dict]) -> list[dict]:
                 **{k: v for k, v in row.items() if k not in SUMMARY_KEYS and k not in ("gain_set", "id")},
             }
         )
-    return _clean(rows)
+    return json_clean(rows)
 
 
 # ---- report.md -------------------------------------------------------------------------------
@@ -145,7 +103,7 @@ def _gains_table(rows: list[dict], kind: str, ctl: str) -> str:
     mine = [r for r in rows if r["experiment"] == kind and r["controller"] == ctl]
     header = ["Parameter"] + [r["gain_set"] for r in mine]
     body = [[n] + [fmt(r["gains"][n], 5) for r in mine] for n in ALL_GAIN_NAMES[ctl]]
-    return _table(header, body)
+    return markdown_table(header, body)
 
 
 def _performance_table(rows: list[dict], kind: str) -> str:
@@ -191,7 +149,7 @@ def _performance_table(rows: list[dict], kind: str) -> str:
                 "**yes**" if r["stable"] else "**no**",
             ]
         )
-    return _table(header, body)
+    return markdown_table(header, body)
 
 
 def _routh_table(rows: list[dict]) -> str:
@@ -221,7 +179,7 @@ def _routh_table(rows: list[dict]) -> str:
                 fmt(st["slowest_time_constant_s"], 3),
             ]
         )
-    return _table(header, body)
+    return markdown_table(header, body)
 
 
 def _sweep_table(sweep: list[dict], kind: str, key: str, label: str) -> str:
@@ -242,7 +200,7 @@ def _sweep_table(sweep: list[dict], kind: str, key: str, label: str) -> str:
             line.append(fmt(r[key], 4) if r else "—")
         line += [("yes" if cells[ctl]["stable"] else "no") if cells[ctl] else "—" for ctl in CONTROLLERS]
         body.append(line)
-    return _table(header, body)
+    return markdown_table(header, body)
 
 
 def _h_table(sweep: list[dict]) -> str:
@@ -259,7 +217,7 @@ def _h_table(sweep: list[dict]) -> str:
                 fmt(r["sse"], 5),
             ]
         )
-    return _table(header, body)
+    return markdown_table(header, body)
 
 
 def _rest_table(rest: list[dict]) -> str:
@@ -280,7 +238,7 @@ def _rest_table(rest: list[dict]) -> str:
         ]
         for r in sorted(rest, key=lambda r: (r["controller"], -r["h"]))
     ]
-    return _table(header, body)
+    return markdown_table(header, body)
 
 
 def _margin_sentence(row: dict | None) -> str:
@@ -303,7 +261,7 @@ def _margin_sentence(row: dict | None) -> str:
 def _claims(rows: list[dict], sweep_c: list[dict], sweep_h: list[dict], rest: list[dict] = ()) -> str:
     text = []
     # -- overshoot
-    n_p, p_p = _pick(rows, "step", NDC, "paper"), _pick(rows, "step", PPI, "paper")
+    n_p, p_p = pick(rows, "step", NDC, "paper"), pick(rows, "step", PPI, "paper")
     text.append("### “The overshoot for the nonlinear damping control is decreased by 11.4 percent”\n")
     if n_p and p_p and n_p["overshoot_pct"] is not None and p_p["overshoot_pct"] is not None:
         d = p_p["overshoot_pct"] - n_p["overshoot_pct"]
@@ -376,7 +334,7 @@ def _claims(rows: list[dict], sweep_c: list[dict], sweep_h: list[dict], rest: li
     # -- stability conditions
     text.append("\n\n### “The controller gains also satisfy the stability conditions 15–18”\n")
     for kind in ("step", "sine"):
-        r = _pick(rows, kind, NDC, "paper")
+        r = pick(rows, kind, NDC, "paper")
         if not r:
             continue
         v = r["stability"]["routh_values"]
@@ -404,7 +362,7 @@ def _claims(rows: list[dict], sweep_c: list[dict], sweep_h: list[dict], rest: li
         text.append(
             f"\nStep-size sweep, Table 3 NDC: sampled loop stable at h ∈ {{{', '.join(fmt(h * 1e3, 3) for h in ok)}}} ms, "
             f"unstable at h ∈ {{{', '.join(fmt(h * 1e3, 3) for h in bad)}}} ms. "
-            + _margin_sentence(_pick(rows, "sine", NDC, "paper"))
+            + _margin_sentence(pick(rows, "sine", NDC, "paper"))
         )
         near = {r["h"]: r for r in rest if r["controller"] == NDC}
         if near:
@@ -429,7 +387,7 @@ def _claims(rows: list[dict], sweep_c: list[dict], sweep_h: list[dict], rest: li
     )
     # -- sine tracking
     text.append("\n### “Superior sinusoidal tracking of the NDC”\n")
-    n_s, p_s = _pick(rows, "sine", NDC, "paper"), _pick(rows, "sine", PPI, "paper")
+    n_s, p_s = pick(rows, "sine", NDC, "paper"), pick(rows, "sine", PPI, "paper")
     if n_s and p_s:
         text.append(
             f"With Table 3's gains: NDC SSE {fmt(n_s['sse'], 5)} vs P-PI SSE {fmt(p_s['sse'], 5)} "
@@ -446,7 +404,7 @@ def _claims(rows: list[dict], sweep_c: list[dict], sweep_h: list[dict], rest: li
             + ("the NDC is better" if nb["sse"] < pb["sse"] else "the P-PI is better")
             + ". "
         )
-    kv = _pick(rows, "sine", PPI, "nm-paper-stable-kvff")
+    kv = pick(rows, "sine", PPI, "nm-paper-stable-kvff")
     if kv and nb:
         ndc_wins = pb is not None and nb["sse"] < pb["sse"]
         text.append(
@@ -489,9 +447,11 @@ def write_report(s, results: list[dict], timing: dict, t0: float) -> None:
     out.mkdir(parents=True, exist_ok=True)
     summary = summary_rows(results)
     (out / "summary.json").write_text(json.dumps(summary, indent=1))
-    sweeps = {g: _clean([r["row"] for r in results if r["row"]["group"] == g]) for g in ("sweep-C", "sweep-h", "rest")}
+    sweeps = {
+        g: json_clean([r["row"] for r in results if r["row"]["group"] == g]) for g in ("sweep-C", "sweep-h", "rest")
+    }
     (out / "sweeps.json").write_text(json.dumps(sweeps, indent=1))
-    tunings = _clean([{**r["tuning"], "id": r["row"]["id"]} for r in results if r["tuning"]])
+    tunings = json_clean([{**r["tuning"], "id": r["row"]["id"]} for r in results if r["tuning"]])
     (out / "tunings.json").write_text(json.dumps(tunings))
     n_csv = write_csvs(out, results)
     figures = write_figures(out, results, best_stable) if s.figures else []
@@ -518,7 +478,7 @@ def write_report(s, results: list[dict], timing: dict, t0: float) -> None:
         figures=figures,
     )
     timing["wall_before_report_s"] = time.perf_counter() - t0
-    (out / "timing.json").write_text(json.dumps(_clean(timing), indent=1))
+    (out / "timing.json").write_text(json.dumps(json_clean(timing), indent=1))
     (out / "report.md").write_text(_markdown(s, summary, sweeps, tunings, timing))
 
 

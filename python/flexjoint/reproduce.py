@@ -18,19 +18,10 @@ import numpy as np
 
 from .experiments import Experiment, simulate
 from .fmu import FmuError
-from .master import ROOT
 from .metrics import metrics
 from .paper import ALL_GAIN_NAMES, CONTROLLERS, GENERIC, NDC, PAPER, PAPER_TABLE, PPI, SHORT
+from .paths import RESULTS
 from .stability import analyse
-
-GAIN_SETS = {  # id → description, in the order of the tables
-    "paper": "paper's gains",
-    "nm-paper": "Nelder-Mead from the paper's gains",
-    "nm-generic": "Nelder-Mead from a generic start",
-    "nm-paper-stable": "stability-aware Nelder-Mead from the paper's gains",
-    "nm-generic-stable": "stability-aware Nelder-Mead from a generic start",
-    "nm-paper-stable-kvff": "stability-aware Nelder-Mead from the paper's gains, kvff tuned too",
-}
 
 
 def gamma(gains: dict, e: np.ndarray) -> np.ndarray:
@@ -136,7 +127,7 @@ def run_job(job: Job) -> dict:
 class Settings:
     """Everything the reproduction depends on; the defaults are the README's main command."""
 
-    out: str = str(ROOT / "results")
+    out: str = str(RESULTS)
     maxfev: int = 600
     workers: int = 2
     step_horizon: float = 2.0
@@ -353,4 +344,4 @@ def _append_sliding_study(s: Settings) -> None:
         report.write("\n".join(lines))
 
 
-__all__ = ["GAIN_SETS", "Job", "Settings", "evaluate", "jobs", "reproduce", "run_job", "PAPER_TABLE"]
+__all__ = ["Job", "Settings", "evaluate", "jobs", "reproduce", "run_job", "PAPER_TABLE"]

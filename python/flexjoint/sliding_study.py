@@ -38,10 +38,12 @@ from pathlib import Path
 import numpy as np
 import scipy.linalg
 
-from .arm2 import ARM_FMU, CONTROLLER_FMU, HANGING, Arm2Loop, Arm2Trajectory, CosineRise, Hold
+from .arm2 import HANGING, Arm2Loop, Arm2Trajectory, CosineRise, Hold
 from .fmu import FmuError
+from .formatting import fmt_compact, json_default, json_round, markdown_table
 from .jacobian import plant_jacobian
-from .master import DIST, ROOT, ClosedLoop
+from .master import ClosedLoop
+from .paths import ARM2_CONTROLLER_FMU, ARM2_FMU, CONTROLLER_FMU, PLANT_FMU, RESULTS
 
 H = 1e-4
 HORIZON = 2.0
@@ -224,9 +226,9 @@ def _arm_plant(arm: Arm) -> tuple[np.ndarray, np.ndarray]:
         "g": arm.g,
         **{f"{n}_start": float(v) for n, v in zip(names, y0, strict=True)},
     }
-    linear = plant_jacobian(ARM_FMU).linear(parameters)
+    linear = plant_jacobian(ARM2_FMU).linear(parameters)
     if linear.states != names or linear.inputs != ("tau_m1", "tau_m2"):
-        raise RuntimeError(f"{Path(ARM_FMU).name}: unexpected states {linear.states} or inputs {linear.inputs}")
+        raise RuntimeError(f"{ARM2_FMU.name}: unexpected states {linear.states} or inputs {linear.inputs}")
     return linear.A, linear.B
 
 
@@ -234,7 +236,7 @@ def _arm_plant(arm: Arm) -> tuple[np.ndarray, np.ndarray]:
 def _link_plant(link: Link) -> tuple[np.ndarray, np.ndarray]:
     # G = m_link g d_link / 2 with the FMU's default d_link = 0.5 m and g = 9.81 m/s².
     parameters = {"J_m": link.J_m, "J_l": link.J_l, "K": link.K, "C": link.C, "m_link": link.G / (9.81 * 0.25)}
-    linear = plant_jacobian(DIST / "FlexibleJointPlant.fmu").linear(parameters)
+    linear = plant_jacobian(PLANT_FMU).linear(parameters)
     return linear.A, linear.B[:, :1]
 
 
@@ -331,32 +333,22 @@ def growth_rate(t: np.ndarray, signal: np.ndarray, window: float) -> float:
     return float(np.polyfit(tc[keep], np.log(env[keep]), 1)[0])
 
 
-def _r(x, digits=4):
-    """JSON-friendly rounding (None for non-finite)."""
-    if x is None:
-        return None
-    if isinstance(x, (list, tuple, np.ndarray)):
-        return [_r(v, digits) for v in np.asarray(x).tolist()]
-    x = float(x)
-    return float(f"{x:.{digits}g}") if math.isfinite(x) else None
-
-
 def arm_metrics(tr: Arm2Trajectory, gains: dict) -> dict:
-    out = {"diverged": tr.diverged, "reason": tr.reason, "t_end": _r(tr.t[-1], 6)}
+    out = {"diverged": tr.diverged, "reason": tr.reason, "t_end": json_round(tr.t[-1], 6)}
     if tr.diverged:
         return out
     hf, peak = spectrum_above(tr.tau, tr.h)
     peak = np.where(hf > 1e-3 * np.abs(tr.tau).max(axis=0), peak, np.nan)
     s = (gains["kp"] / gains["kv"]) * tr.e + tr.de
     out.update(
-        s_rms=_r(np.sqrt(np.mean(s**2, axis=0))),
-        chattering_rms=_r(chattering(tr.tau, tr.h)),
-        hf_fft_rms=_r(hf),
-        hf_peak_hz=_r(peak),
-        e_rms=_r(np.sqrt(np.mean(tr.e**2, axis=0))),
-        e_max=_r(np.abs(tr.e).max(axis=0)),
-        tau_max=_r(np.abs(tr.tau).max(axis=0)),
-        deflection_max=_r(np.abs(tr.deflection).max(axis=0)),
+        s_rms=json_round(np.sqrt(np.mean(s**2, axis=0))),
+        chattering_rms=json_round(chattering(tr.tau, tr.h)),
+        hf_fft_rms=json_round(hf),
+        hf_peak_hz=json_round(peak),
+        e_rms=json_round(np.sqrt(np.mean(tr.e**2, axis=0))),
+        e_max=json_round(np.abs(tr.e).max(axis=0)),
+        tau_max=json_round(np.abs(tr.tau).max(axis=0)),
+        deflection_max=json_round(np.abs(tr.deflection).max(axis=0)),
     )
     return out
 
@@ -396,21 +388,21 @@ def link_run(loop: ClosedLoop, gains: dict, reference=LinkRise(), horizon: float
         return tr, {
             "diverged": True,
             "reason": f"tracking error above {MAX_ERROR:g} rad at t = {tr.t[k]:.4f} s",
-            "t_end": _r(tr.t[k], 6),
+            "t_end": json_round(tr.t[k], 6),
         }
     hf, peak = spectrum_above(tr.tau_m, h)
     peak = np.where(hf > 1e-3 * np.abs(tr.tau_m).max(), peak, np.nan)
     s = (gains["kp_s"] / gains["kv_s"]) * e + (tr.omega_ref - tr.omega_l)
     return tr, {
-        "s_rms": _r(np.sqrt(np.mean(s**2))),
+        "s_rms": json_round(np.sqrt(np.mean(s**2))),
         "diverged": False,
-        "chattering_rms": _r(chattering(tr.tau_m, h)[0]),
-        "hf_fft_rms": _r(hf[0]),
-        "hf_peak_hz": _r(peak[0]),
-        "e_rms": _r(np.sqrt(np.mean(e**2))),
-        "e_max": _r(np.abs(e).max()),
-        "tau_max": _r(np.abs(tr.tau_m).max()),
-        "deflection_max": _r(np.abs(tr.theta_m - tr.theta_l).max()),
+        "chattering_rms": json_round(chattering(tr.tau_m, h)[0]),
+        "hf_fft_rms": json_round(hf[0]),
+        "hf_peak_hz": json_round(peak[0]),
+        "e_rms": json_round(np.sqrt(np.mean(e**2))),
+        "e_max": json_round(np.abs(e).max()),
+        "tau_max": json_round(np.abs(tr.tau_m).max()),
+        "deflection_max": json_round(np.abs(tr.theta_m - tr.theta_l).max()),
     }
 
 
@@ -442,11 +434,11 @@ def _eig_summary(lin: Linearisation) -> dict:
     ev = lin.eigenvalues()
     ev = ev[np.argsort(-ev.real)]
     return {
-        "max_re_continuous": _r(ev.real.max()),
-        "sampled_rate": _r(lin.sampled_rate()),
-        "trace": _r(np.trace(lin.closed)),
-        "eigenvalues": [[_r(z.real), _r(z.imag)] for z in ev if z.imag >= -1e-9],
-        "slowest_real": _r(-np.abs(ev.real).min()),
+        "max_re_continuous": json_round(ev.real.max()),
+        "sampled_rate": json_round(lin.sampled_rate()),
+        "trace": json_round(np.trace(lin.closed)),
+        "eigenvalues": [[json_round(z.real), json_round(z.imag)] for z in ev if z.imag >= -1e-9],
+        "slowest_real": json_round(-np.abs(ev.real).min()),
     }
 
 
@@ -455,7 +447,7 @@ def study_arm(quick: bool, figures: dict) -> dict:
     out: dict = {}
     phis = [0.0, 0.05, 0.2, ARM_LAYER, 3.0] if not quick else [0.0, ARM_LAYER]
     feedforwards = ["None", "ModelBased"]
-    with Arm2Loop(ARM_FMU, CONTROLLER_FMU) as loop:
+    with Arm2Loop(ARM2_FMU, ARM2_CONTROLLER_FMU) as loop:
         # ---- (1) sgn versus boundary layer, default stiffness, FMU default gains
         rows = []
         keep = {}
@@ -470,7 +462,7 @@ def study_arm(quick: bool, figures: dict) -> dict:
                         "feedforward": ff,
                         "phi": phi,
                         **arm_metrics(tr, gains),
-                        "linear_sampled_rate": _r(lin.sampled_rate()),
+                        "linear_sampled_rate": json_round(lin.sampled_rate()),
                     }
                 )
                 if phi in (0.0, ARM_LAYER):
@@ -494,10 +486,10 @@ def study_arm(quick: bool, figures: dict) -> dict:
                     "phi": phi,
                     "K2": k2,
                     **arm_metrics(tr, gains),
-                    "linear_sampled_rate": _r(linearise_arm(gains).sampled_rate()),
+                    "linear_sampled_rate": json_round(linearise_arm(gains).sampled_rate()),
                 }
             )
-        out["theorem_sized_gamma0"] = {"c0_lower_bound": _r(c0), "rows": rows_big}
+        out["theorem_sized_gamma0"] = {"c0_lower_bound": json_round(c0), "rows": rows_big}
 
         # ---- (2) fast-mode damping K2, stiffness 1e3 .. 1e5
         stiffnesses = [1e3, 1e4, 1e5] if not quick else [1e3, 1e5]
@@ -518,8 +510,8 @@ def study_arm(quick: bool, figures: dict) -> dict:
                             "phi": phi,
                             "K2": k2,
                             **arm_metrics(tr, gains),
-                            "linear_max_re": _r(lin.continuous_rate()),
-                            "linear_sampled_rate": _r(lin.sampled_rate()),
+                            "linear_max_re": json_round(lin.continuous_rate()),
+                            "linear_sampled_rate": json_round(lin.sampled_rate()),
                         }
                     )
                     if phi == ARM_LAYER and k2 in (0.0, 10.0):
@@ -538,9 +530,9 @@ def study_arm(quick: bool, figures: dict) -> dict:
             rows.append(
                 {
                     "stiffness": K,
-                    "measured_rate": _r(growth_rate(tr.t, np.abs(tr.deflection).sum(axis=1), 0.02)),
-                    "predicted_sampled_rate": _r(lin.sampled_rate()),
-                    "predicted_continuous_rate": _r(lin.continuous_rate()),
+                    "measured_rate": json_round(growth_rate(tr.t, np.abs(tr.deflection).sum(axis=1), 0.02)),
+                    "predicted_sampled_rate": json_round(lin.sampled_rate()),
+                    "predicted_continuous_rate": json_round(lin.continuous_rate()),
                     "diverged": tr.diverged,
                 }
             )
@@ -567,10 +559,10 @@ def study_arm(quick: bool, figures: dict) -> dict:
                 "kv": g["kv"],
                 "K2": g["K2"],
                 "gamma0": g["gamma0"],
-                "alpha": _r(g["kp"] / g["kv"]),
+                "alpha": json_round(g["kp"] / g["kv"]),
                 "kv_gt_kp": g["kv"] > g["kp"] > 0,
                 "kv_gt_m2_half": g["kv"] > m_bound / 2,
-                "K2_min": _r(k2min),
+                "K2_min": json_round(k2min),
                 **_eig_summary(lin),
             }
         )
@@ -581,12 +573,12 @@ def study_arm(quick: bool, figures: dict) -> dict:
     kv_max = max_stable_gain(lambda gg: linearise_arm(gg, arm), ARM_GAINS, "kv", ARM_GAINS["kv"], 200.0)
     k2_max = max_stable_gain(lambda gg: linearise_arm(gg, arm), ARM_GAINS, "K2", ARM_GAINS["K2"], 1e4)
     out["theorem1"] = {
-        "inertia_bound_m2": _r(m_bound),
-        "c0_lower_bound": _r(c0),
+        "inertia_bound_m2": json_round(m_bound),
+        "c0_lower_bound": json_round(c0),
         "rows": theorem,
-        "K2_min_over_kv": _r(ratios),
-        "kv_max_at_K2_10": _r(kv_max),
-        "K2_max_at_defaults": _r(k2_max),
+        "K2_min_over_kv": json_round(ratios),
+        "kv_max_at_K2_10": json_round(kv_max),
+        "K2_max_at_defaults": json_round(k2_max),
     }
 
     # stiffness sweep of the K2 = 0 loop (continuous and sampled at h)
@@ -597,11 +589,11 @@ def study_arm(quick: bool, figures: dict) -> dict:
         sweep.append(
             {
                 "stiffness": K,
-                "K2_0_max_re": _r(lin.continuous_rate()),
-                "K2_0_sampled_rate": _r(lin.sampled_rate()),
-                "K2_10_max_re": _r(lin10.continuous_rate()),
-                "K2_10_sampled_rate": _r(lin10.sampled_rate()),
-                "K2_min": _r(min_stable_K2(lambda gg, K=K: linearise_arm(gg, Arm(K=(K, K))), ARM_GAINS)),
+                "K2_0_max_re": json_round(lin.continuous_rate()),
+                "K2_0_sampled_rate": json_round(lin.sampled_rate()),
+                "K2_10_max_re": json_round(lin10.continuous_rate()),
+                "K2_10_sampled_rate": json_round(lin10.sampled_rate()),
+                "K2_min": json_round(min_stable_K2(lambda gg, K=K: linearise_arm(gg, Arm(K=(K, K))), ARM_GAINS)),
             }
         )
     out["stiffness_sweep"] = sweep
@@ -631,13 +623,13 @@ def study_arm(quick: bool, figures: dict) -> dict:
 def study_link(quick: bool, figures: dict) -> dict:
     out: dict = {}
     ref = LinkRise()
-    with ClosedLoop(DIST / "FlexibleJointPlant.fmu", DIST / "FlexibleJointController.fmu") as loop:
+    with ClosedLoop(PLANT_FMU, CONTROLLER_FMU) as loop:
         loop.configure(controller={"mode": "SlidingMode"})
         rows, keep = [], {}
         for phi in [0.0, 0.05, 0.2, 0.5, 1.0] if not quick else [0.0, 1.0]:
             gains = {**LINK_GAINS, "phi": phi}
             tr, m = link_run(loop, gains, ref)
-            rows.append({"phi": phi, **m, "linear_sampled_rate": _r(linearise_link(gains).sampled_rate())})
+            rows.append({"phi": phi, **m, "linear_sampled_rate": json_round(linearise_link(gains).sampled_rate())})
             if phi in (0.0, LINK_LAYER):
                 keep[phi] = tr
         out["sgn_vs_layer"] = {"gains": LINK_GAINS, "rows": rows}
@@ -658,8 +650,8 @@ def study_link(quick: bool, figures: dict) -> dict:
                             "phi": phi,
                             "K2": k2,
                             **m,
-                            "linear_max_re": _r(lin.continuous_rate()),
-                            "linear_sampled_rate": _r(lin.sampled_rate()),
+                            "linear_max_re": json_round(lin.continuous_rate()),
+                            "linear_sampled_rate": json_round(lin.sampled_rate()),
                         }
                     )
                     if phi == LINK_LAYER and k2 in (0.0, 0.1) and K == 10.658:
@@ -673,9 +665,9 @@ def study_link(quick: bool, figures: dict) -> dict:
         tr = loop.simulate(LinkHold(), 0.6, H, gains=gains)
         lin = linearise_link(gains)
         out["undamped_growth"] = {
-            "measured_rate": _r(growth_rate(tr.t, tr.theta_m - tr.theta_l, 0.1)),
-            "predicted_sampled_rate": _r(lin.sampled_rate()),
-            "predicted_continuous_rate": _r(lin.continuous_rate()),
+            "measured_rate": json_round(growth_rate(tr.t, tr.theta_m - tr.theta_l, 0.1)),
+            "predicted_sampled_rate": json_round(lin.sampled_rate()),
+            "predicted_continuous_rate": json_round(lin.continuous_rate()),
         }
 
     link = Link()
@@ -694,9 +686,9 @@ def study_link(quick: bool, figures: dict) -> dict:
                 "kp": g["kp_s"],
                 "kv": g["kv_s"],
                 "K2": g["K2"],
-                "alpha": _r(g["kp_s"] / g["kv_s"]),
+                "alpha": json_round(g["kp_s"] / g["kv_s"]),
                 "kv_gt_kp": g["kv_s"] > g["kp_s"] > 0,
-                "K2_min": _r(min_stable_K2(lambda gg: linearise_link(gg, link), g)),
+                "K2_min": json_round(min_stable_K2(lambda gg: linearise_link(gg, link), g)),
                 **_eig_summary(lin),
             }
         )
@@ -704,8 +696,8 @@ def study_link(quick: bool, figures: dict) -> dict:
     out["theorem1"] = {
         "rows": rows,
         "inertia": link.J_m + link.J_l,
-        "kv_max_at_default_K2": _r(kv_max),
-        "routh_K2_min": _r(LINK_GAINS["kv_s"] * link.J_m / (link.J_m + link.J_l)),
+        "kv_max_at_default_K2": json_round(kv_max),
+        "routh_K2_min": json_round(LINK_GAINS["kv_s"] * link.J_m / (link.J_m + link.J_l)),
     }
     sweep = []
     for K in [10.658, 1e2, 1e3, 1e4]:
@@ -713,9 +705,9 @@ def study_link(quick: bool, figures: dict) -> dict:
         sweep.append(
             {
                 "stiffness": K,
-                "K2_0_max_re": _r(lin.continuous_rate()),
-                "K2_0_sampled_rate": _r(lin.sampled_rate()),
-                "K2_min": _r(min_stable_K2(lambda gg, K=K: linearise_link(gg, Link(K=K)), LINK_GAINS)),
+                "K2_0_max_re": json_round(lin.continuous_rate()),
+                "K2_0_sampled_rate": json_round(lin.sampled_rate()),
+                "K2_min": json_round(min_stable_K2(lambda gg, K=K: linearise_link(gg, Link(K=K)), LINK_GAINS)),
             }
         )
     out["stiffness_sweep"] = sweep
@@ -854,18 +846,6 @@ def _plots(out_dir: Path, figures: dict) -> list[str]:
     return names
 
 
-def _fmt(x, digits=3):
-    if x is None:
-        return "—"
-    if isinstance(x, bool):
-        return "yes" if x else "no"
-    if isinstance(x, (list, tuple)):
-        return " / ".join(_fmt(v, digits) for v in x)
-    if isinstance(x, float) and (abs(x) >= 1e4 or (0 < abs(x) < 1e-3)):
-        return f"{x:.{digits - 1}e}"
-    return f"{x:.{digits}g}" if isinstance(x, float) else str(x)
-
-
 def _outcome(r) -> str:
     return f"diverged ({r['reason']})" if r["diverged"] else "bounded"
 
@@ -886,9 +866,8 @@ def _get(rows, key, joint=None, **match):
 
 
 def _table(header: list[str], rows: list[list]) -> list[str]:
-    out = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    out += ["| " + " | ".join(_fmt(c) if not isinstance(c, str) else c for c in row) + " |" for row in rows]
-    return out
+    cells = [[c if isinstance(c, str) else fmt_compact(c) for c in row] for row in rows]
+    return [markdown_table(header, cells, escape=False)]
 
 
 def _peak(arm: dict, stiffness: float):
@@ -968,25 +947,25 @@ def report_text(res: dict, plots: list[str]) -> str:
     w(
         [
             "",
-            f"The pure switching law chatters: the larger joint's chattering rms is {_fmt(min(sg))}–{_fmt(max(sg))} N·m with "
-            f"sgn against {_fmt(min(bl))}–{_fmt(max(bl))} N·m with φ = {ARM_LAYER:g} rad/s (both feedforward settings; a "
+            f"The pure switching law chatters: the larger joint's chattering rms is {fmt_compact(min(sg))}–{fmt_compact(max(sg))} N·m with "
+            f"sgn against {fmt_compact(min(bl))}–{fmt_compact(max(bl))} N·m with φ = {ARM_LAYER:g} rad/s (both feedforward settings; a "
             f"few mN·m is the floor of the measure for a smooth torque, the moving average's error on the commanded torque's "
             f"curvature). The chattering is not at the sampling rate (a relay sampled at h could switch at up to 5 kHz) but a "
             f"limit cycle of the relay with the elastic joints: its main line is at "
-            f"{_fmt(_get(rows, 'hf_peak_hz', 0, feedforward='None', phi=0.0))} Hz here (odd harmonics above) and moves to "
-            f"{_fmt(_peak(arm, 1e4))} Hz and {_fmt(_peak(arm, 1e5))} Hz at 1e4 and 1e5 N·m/rad (section 2), i.e. with √K. The "
-            f"oscillation keeps s away from zero (s rms {_fmt(_get(rows, 's_rms', feedforward='None', phi=0.0))} rad/s), so the "
+            f"{fmt_compact(_get(rows, 'hf_peak_hz', 0, feedforward='None', phi=0.0))} Hz here (odd harmonics above) and moves to "
+            f"{fmt_compact(_peak(arm, 1e4))} Hz and {fmt_compact(_peak(arm, 1e5))} Hz at 1e4 and 1e5 N·m/rad (section 2), i.e. with √K. The "
+            f"oscillation keeps s away from zero (s rms {fmt_compact(_get(rows, 's_rms', feedforward='None', phi=0.0))} rad/s), so the "
             f"loop does not slide. A thin layer is no cure: "
             f"inside it the switching term is a gain γ0/φ on s, i.e. extra link-velocity feedback, and for "
-            f"φ ≤ {_fmt(max(r['phi'] for r in thin)) if thin else '—'} the linearised loop is unstable (positive rate), so the "
+            f"φ ≤ {fmt_compact(max(r['phi'] for r in thin)) if thin else '—'} the linearised loop is unstable (positive rate), so the "
             f"loop still oscillates on the elastic mode, bounded only by the saturation of the layer. The layer has to be wide "
-            f"enough for the loop to be stable inside it (here kv + γ0/φ ≲ {_fmt(arm['theorem1']['kv_max_at_K2_10'])} at K2 = 10, "
+            f"enough for the loop to be stable inside it (here kv + γ0/φ ≲ {fmt_compact(arm['theorem1']['kv_max_at_K2_10'])} at K2 = 10, "
             f"section 3). Tracking: without the model term the error is the PD's (gravity) error either way, slightly larger "
-            f"with the layer (e rms joint 1 {_fmt(_get(rows, 'e_rms', 0, feedforward='None', phi=0.0))} → "
-            f"{_fmt(_get(rows, 'e_rms', 0, feedforward='None', phi=ARM_LAYER))} rad) since the layer weakens the switching term "
+            f"with the layer (e rms joint 1 {fmt_compact(_get(rows, 'e_rms', 0, feedforward='None', phi=0.0))} → "
+            f"{fmt_compact(_get(rows, 'e_rms', 0, feedforward='None', phi=ARM_LAYER))} rad) since the layer weakens the switching term "
             f"near s = 0; with the model-based term (eq. 22) the errors are ten times smaller and the layer improves joint 2 "
-            f"({_fmt(_get(rows, 'e_max', 1, feedforward='ModelBased', phi=0.0))} → "
-            f"{_fmt(_get(rows, 'e_max', 1, feedforward='ModelBased', phi=ARM_LAYER))} rad max).",
+            f"({fmt_compact(_get(rows, 'e_max', 1, feedforward='ModelBased', phi=0.0))} → "
+            f"{fmt_compact(_get(rows, 'e_max', 1, feedforward='ModelBased', phi=ARM_LAYER))} rad max).",
             "",
         ]
     )
@@ -1012,7 +991,7 @@ def report_text(res: dict, plots: list[str]) -> str:
     w(
         [
             f"A switching gain of Theorem 1's size: γ0 = {tb['rows'][0]['gamma0']} N·m, above the lower bound "
-            f"c0 ≥ {_fmt(tb['c0_lower_bound'])} N·m (max over the path of ‖(M + J) q_d'' + C(q_d, q_d') q_d' + g(q_d)‖₁, the torque "
+            f"c0 ≥ {fmt_compact(tb['c0_lower_bound'])} N·m (max over the path of ‖(M + J) q_d'' + C(q_d, q_d') q_d' + g(q_d)‖₁, the torque "
             f"the switching term alone must supply on the path when there is no model term), feedforward None:",
             "",
         ]
@@ -1038,10 +1017,10 @@ def report_text(res: dict, plots: list[str]) -> str:
         w(
             [
                 "",
-                f"With K2 = 10 the large relay only chatters harder ({_fmt(max(r10['chattering_rms']))} N·m) and tracks no better "
-                f"than γ0 = 1: s rms {_fmt(r10['s_rms'])} rad/s, no sliding. With more fast-mode damping (K2 = 40) the same relay "
-                f"does slide (s rms {_fmt(r40['s_rms'])}) and the error drops to {_fmt(r40['e_rms'])} rad rms, at "
-                f"{_fmt(max(r40['chattering_rms']))} N·m of chattering; a boundary layer at K2 = 40 keeps most of that gain without "
+                f"With K2 = 10 the large relay only chatters harder ({fmt_compact(max(r10['chattering_rms']))} N·m) and tracks no better "
+                f"than γ0 = 1: s rms {fmt_compact(r10['s_rms'])} rad/s, no sliding. With more fast-mode damping (K2 = 40) the same relay "
+                f"does slide (s rms {fmt_compact(r40['s_rms'])}) and the error drops to {fmt_compact(r40['e_rms'])} rad rms, at "
+                f"{fmt_compact(max(r40['chattering_rms']))} N·m of chattering; a boundary layer at K2 = 40 keeps most of that gain without "
                 f"the chattering. The switching term and the fast-mode damping are not independent: the relay works only once K2 "
                 f"has made the elastic mode well damped.",
                 "",
@@ -1144,13 +1123,13 @@ def report_text(res: dict, plots: list[str]) -> str:
             f"{', '.join(f'{s:g}' for s in sorted({r['stiffness'] for r in arm['fast_mode_damping']['rows']}))} N·m/rad "
             f"({'all' if f['arm_K2_0_all_diverged'] else 'NOT all'} of them; "
             f"{'none' if f['arm_K2_10_none_diverged'] else 'some'} of the K2 = 10 runs). Between K2 = 0 and the stability edge "
-            f"(K2 ≈ {_fmt(min(k2min))}–{_fmt(max(k2min))}) runs either diverge or end on a large limit cycle"
+            f"(K2 ≈ {fmt_compact(min(k2min))}–{fmt_compact(max(k2min))}) runs either diverge or end on a large limit cycle"
             + (f" ({len(unstable_bounded)} bounded runs with a positive linear rate)" if unstable_bounded else "")
             + f". The reason is exact for the linearised loop: apart from −K2(θ' − q') the law feeds back link quantities only "
             f"and the arm has no damping of its own, so the trace of the closed-loop Jacobian is −Σ K2/J_i "
-            f"(= {_fmt(f['arm_K2_0_trace'])} at K2 = 0). The eigenvalues then sum to zero: the rigid-body modes are damped by kv, "
+            f"(= {fmt_compact(f['arm_K2_0_trace'])} at K2 = 0). The eigenvalues then sum to zero: the rigid-body modes are damped by kv, "
             f"so the elastic modes must grow at the same total rate. That rate does not shrink as the joints stiffen "
-            f"(max Re λ {_fmt(min(re0))}–{_fmt(max(re0))} 1/s from 1e3 to 1e6 N·m/rad), and neither does the K2 needed. "
+            f"(max Re λ {fmt_compact(min(re0))}–{fmt_compact(max(re0))} 1/s from 1e3 to 1e6 N·m/rad), and neither does the K2 needed. "
             f"So the singular-perturbation argument does not rescue K2 = 0. Tikhonov's theorem needs an exponentially stable "
             f"boundary-layer system, and without K2 the fast subsystem is an undamped oscillator that the link-velocity feedback "
             f"pumps. A single-joint Routh test shows why stiffness drops out: with link inertia m and rotor J the characteristic "
@@ -1167,8 +1146,8 @@ def report_text(res: dict, plots: list[str]) -> str:
     w(
         [
             f"Theorem 1 asks k_v > k_p > 0, k_v > m2/2, γ_i > c_i. The OCR loses the definitions of m2 and of c_i (eq. 18). Here "
-            f"m2 is read as the upper bound of the inertia, max_q λ_max(M(q) + J) = {_fmt(th['inertia_bound_m2'])} kg·m², and "
-            f"c0 ≥ {_fmt(th['c0_lower_bound'])} N·m as in section 1 (without the model term γ0 = 1 is below it). K2_min is "
+            f"m2 is read as the upper bound of the inertia, max_q λ_max(M(q) + J) = {fmt_compact(th['inertia_bound_m2'])} kg·m², and "
+            f"c0 ≥ {fmt_compact(th['c0_lower_bound'])} N·m as in section 1 (without the model term γ0 = 1 is below it). K2_min is "
             f"the smallest K2 for which the sampled linearised loop is stable; the slowest mode is the eigenvalue closest to "
             f"the imaginary axis.",
             "",
@@ -1227,17 +1206,17 @@ def report_text(res: dict, plots: list[str]) -> str:
             f"The FMU defaults violate k_v > k_p (10 < 100), yet the loop is stable: the conditions are sufficient, not "
             f"necessary. **Taken as raw SI numbers, k_v > k_p conflicts with stability for these inertias at the default "
             f"fast-mode damping.** k_p and k_v have different units (N·m/rad and N·m·s/rad), so the inequality only says "
-            f"α = k_p/k_v < 1 1/s. A link-velocity gain needs K2 ≳ {_fmt(min(ratio), 2)}·k_v here (K2_min/k_v = "
-            f"{' / '.join(_fmt(x, 3) for x in ratio)} for k_v = 10 / 50 / 110), so at K2 = 10 the loop is unstable for every "
-            f"k_v above {_fmt(th['kv_max_at_K2_10'])}. With k_p = 100, Theorem 1 asks k_v > 100: at k_v = 110 the rate is "
-            f"{_fmt(r_bad['sampled_rate'])} 1/s. Raising K2 to 100 stabilises it, but then the slowest mode is "
-            f"{_fmt(r_fix['slowest_real'])} 1/s ≈ −α, a time constant above 1 s on a 2 s task. Keeping K2 = 10 and k_v > k_p "
-            f"forces k_p < k_v < {_fmt(th['kv_max_at_K2_10'])}, as in the small-kp row (slowest mode "
-            f"{_fmt(r_small['slowest_real'])} 1/s). That is a weak position loop against the ≈ {_fmt(th['c0_lower_bound'])} N·m "
+            f"α = k_p/k_v < 1 1/s. A link-velocity gain needs K2 ≳ {fmt_compact(min(ratio), 2)}·k_v here (K2_min/k_v = "
+            f"{' / '.join(fmt_compact(x, 3) for x in ratio)} for k_v = 10 / 50 / 110), so at K2 = 10 the loop is unstable for every "
+            f"k_v above {fmt_compact(th['kv_max_at_K2_10'])}. With k_p = 100, Theorem 1 asks k_v > 100: at k_v = 110 the rate is "
+            f"{fmt_compact(r_bad['sampled_rate'])} 1/s. Raising K2 to 100 stabilises it, but then the slowest mode is "
+            f"{fmt_compact(r_fix['slowest_real'])} 1/s ≈ −α, a time constant above 1 s on a 2 s task. Keeping K2 = 10 and k_v > k_p "
+            f"forces k_p < k_v < {fmt_compact(th['kv_max_at_K2_10'])}, as in the small-kp row (slowest mode "
+            f"{fmt_compact(r_small['slowest_real'])} 1/s). That is a weak position loop against the ≈ {fmt_compact(th['c0_lower_bound'])} N·m "
             f"of gravity and inertia torque on this path. The stability map `arm_stability_map.png` shows the edge "
-            f"K2 ≈ {_fmt(min(ratio), 2)} k_v, the line k_v = k_p, and a second edge at small k_v where K2 becomes too large "
-            f"(for the defaults' k_v = 10 the sampled loop is stable for K2 from {_fmt(_row(th['rows'], name='FMU defaults')['K2_min'])} "
-            f"to {_fmt(th['K2_max_at_defaults'])}: the default K2 = 10 sits just above the lower edge). With the model-based term and an exact nominal model, what "
+            f"K2 ≈ {fmt_compact(min(ratio), 2)} k_v, the line k_v = k_p, and a second edge at small k_v where K2 becomes too large "
+            f"(for the defaults' k_v = 10 the sampled loop is stable for K2 from {fmt_compact(_row(th['rows'], name='FMU defaults')['K2_min'])} "
+            f"to {fmt_compact(th['K2_max_at_defaults'])}: the default K2 = 10 sits just above the lower edge). With the model-based term and an exact nominal model, what "
             f"is left for the switching term is the elastic terms η + O(ε), which the paper bounds without a formula; "
             f"γ0 = 1 then works (section 1).",
             "",
@@ -1321,9 +1300,9 @@ def report_text(res: dict, plots: list[str]) -> str:
     w(
         [
             "",
-            f"Undamped growth (K2 = 0, γ = 0, holding θ = 0 from a 1e-7 rad deflection): measured {_fmt(ug['measured_rate'])} 1/s "
-            f"in the FMU run, predicted {_fmt(ug['predicted_sampled_rate'])} 1/s (sampled) and "
-            f"{_fmt(ug['predicted_continuous_rate'])} 1/s (continuous).",
+            f"Undamped growth (K2 = 0, γ = 0, holding θ = 0 from a 1e-7 rad deflection): measured {fmt_compact(ug['measured_rate'])} 1/s "
+            f"in the FMU run, predicted {fmt_compact(ug['predicted_sampled_rate'])} 1/s (sampled) and "
+            f"{fmt_compact(ug['predicted_continuous_rate'])} 1/s (continuous).",
             "",
         ]
     )
@@ -1370,16 +1349,16 @@ def report_text(res: dict, plots: list[str]) -> str:
     w(
         [
             "",
-            f"The single link shows the same things. sgn chatters ({_fmt(f['link_chattering_sgn'])} N·m rms against "
-            f"{_fmt(f['link_chattering_layer'])} N·m with φ = {LINK_LAYER:g} rad/s), again as a limit cycle on the elastic "
-            f"joint (main line {_fmt(_get(lrows, 'hf_peak_hz', phi=0.0))} Hz; the shaft resonance of the plant is 18.6 Hz), "
+            f"The single link shows the same things. sgn chatters ({fmt_compact(f['link_chattering_sgn'])} N·m rms against "
+            f"{fmt_compact(f['link_chattering_layer'])} N·m with φ = {LINK_LAYER:g} rad/s), again as a limit cycle on the elastic "
+            f"joint (main line {fmt_compact(_get(lrows, 'hf_peak_hz', phi=0.0))} Hz; the shaft resonance of the plant is 18.6 Hz), "
             f"and the thin layers (φ ≤ 0.2) are linearly unstable and chatter as well. K2 = 0 diverges "
             f"({'all' if f['link_K2_0_all_diverged'] else 'NOT all'} K2 = 0 runs) at the paper's stiffness and at 1000 N·m/rad. "
             f"The K2 needed does not fall with stiffness: the Routh bound K2 > kv_s·J_m/(J_m + J_l) = "
-            f"{_fmt(lt['routh_K2_min'])} against the computed {_fmt(link['stiffness_sweep'][0]['K2_min'])}. The defaults "
+            f"{fmt_compact(lt['routh_K2_min'])} against the computed {fmt_compact(link['stiffness_sweep'][0]['K2_min'])}. The defaults "
             f"(kv_s = 0.1 < kp_s = 2) violate k_v > k_p. Taking k_v > k_p as SI numbers (kp_s = 2, kv_s = 2.5) is unstable at the "
-            f"default K2 = 0.1 (which damps kv_s only up to {_fmt(lt['kv_max_at_default_K2'])}) and slow once K2 is raised "
-            f"(slowest mode {_fmt(_row(lt['rows'], name='kv > kp, K2 = 1.5')['slowest_real'])} 1/s ≈ −α).",
+            f"default K2 = 0.1 (which damps kv_s only up to {fmt_compact(lt['kv_max_at_default_K2'])}) and slow once K2 is raised "
+            f"(slowest mode {fmt_compact(_row(lt['rows'], name='kv > kp, K2 = 1.5')['slowest_real'])} 1/s ≈ −α).",
             "",
         ]
     )
@@ -1394,7 +1373,7 @@ def report_text(res: dict, plots: list[str]) -> str:
     return "\n".join(lines)
 
 
-def run(out_dir: str | Path = ROOT / "results" / "sliding_study", quick: bool = False) -> dict:
+def run(out_dir: str | Path = RESULTS / "sliding_study", quick: bool = False) -> dict:
     """Runs the study and writes sliding_study.md, sliding_study.json and the plots into out_dir."""
     start = time.perf_counter()
     out_dir = Path(out_dir)
@@ -1420,23 +1399,13 @@ def run(out_dir: str | Path = ROOT / "results" / "sliding_study", quick: bool = 
     res["plots"] = plots
     res["runtime_s"] = time.perf_counter() - start
     (out_dir / "sliding_study.md").write_text(report_text(res, plots))
-    (out_dir / "sliding_study.json").write_text(json.dumps(res, indent=1, default=_json_default))
+    (out_dir / "sliding_study.json").write_text(json.dumps(res, indent=1, default=json_default))
     return res
-
-
-def _json_default(x):
-    if isinstance(x, (np.bool_,)):
-        return bool(x)
-    if isinstance(x, np.generic):
-        return x.item()
-    if isinstance(x, np.ndarray):
-        return x.tolist()
-    raise TypeError(type(x))
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m flexjoint.sliding_study", description=__doc__.split("\n\n")[0])
-    parser.add_argument("--out", default=str(ROOT / "results" / "sliding_study"), help="output folder")
+    parser.add_argument("--out", default=str(RESULTS / "sliding_study"), help="output folder")
     parser.add_argument("--quick", action="store_true", help="fewer runs (for tests)")
     args = parser.parse_args(argv)
     res = run(args.out, quick=args.quick)

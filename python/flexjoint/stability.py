@@ -21,10 +21,8 @@ from scipy.linalg import expm
 
 from .fmu import FmuError
 from .jacobian import plant_jacobian
-from .master import DIST
 from .paper import NDC, PLANT, PPI
-
-PLANT_FMU = DIST / "FlexibleJointPlant.fmu"
+from .paths import PLANT_FMU  # rebound by set_plant_fmu
 
 
 def set_plant_fmu(path: str | Path) -> None:

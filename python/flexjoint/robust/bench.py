@@ -15,7 +15,7 @@ import statistics
 import time
 from pathlib import Path
 
-from ..master import DIST, ROOT
+from ..paths import CONTROLLER_FMU, PLANT_FMU, RESULTS
 from . import gainsets
 from .evaluation import Case, FmuBundle, make_batches
 from .execution import DaskExecutor, SerialExecutor
@@ -64,7 +64,7 @@ def benchmark(
     batches = make_batches(cases, all_plants, exp, batch_size)
     warm = make_batches(cases, all_plants[:2], exp, 2 * len(cases))
     n = len(cases) * len(all_plants)
-    bundle = FmuBundle.from_files(DIST / "FlexibleJointPlant.fmu", DIST / "FlexibleJointController.fmu", engine)
+    bundle = FmuBundle.from_files(PLANT_FMU, CONTROLLER_FMU, engine)
     say = (lambda s: None) if quiet else (lambda s: print(f"[robust bench] {s}", flush=True))
     res: dict = {
         "evaluations": n,
@@ -161,7 +161,7 @@ def benchmark(
     t_cpu = res["local_2"]["worker_cpu_ms_per_evaluation"]
     c_s = res["local_2"]["client_scheduler_cpu_ms_per_task"]
     res["idle_machine_speedup_estimate"] = 2.0 / (1.0 + c_s * len(batches) / (t_cpu * n))
-    path = Path(out) if out else ROOT / "results" / "robust"
+    path = Path(out) if out else RESULTS / "robust"
     path.mkdir(parents=True, exist_ok=True)
     (path / "bench.json").write_text(json.dumps(res, indent=1))
     return res

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..report import _clean, fmt
+from ..formatting import fmt, json_clean
 from . import linear
 from .evaluation import RECORD_KEYS
 
@@ -48,7 +48,7 @@ def evaluations_csv(records: list[dict], plants: list) -> str:
 
 
 def _dump(obj) -> str:
-    return json.dumps(_clean(obj), indent=1, allow_nan=False)
+    return json.dumps(json_clean(obj), indent=1, allow_nan=False)
 
 
 def _sse_text(x) -> str:

@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..master import DIST, ROOT
+from ..paths import CONTROLLER_FMU, PLANT_FMU, RESULTS
 from . import gainsets, linear
 from .evaluation import Case, FmuBundle, make_batches, sort_records
 from .execution import ProgressBar, executor
@@ -37,13 +37,13 @@ class Options:
     controllers: tuple = ("ndc", "ppi", "smc")  # evaluated
     gain_sets: tuple = ("paper", "nominal-tuned", "sliding-study")
     gains_file: str | None = None
-    nominal_from: str = str(ROOT / "results" / "summary.json")
+    nominal_from: str = str(RESULTS / "summary.json")
     tune_controllers: tuple = ("ndc", "ppi")
     starts: tuple = ("paper", "nominal-tuned")
     maxfev: int | None = None  # default 200, --full 600
     min_decay: float = 0.1
     batch_size: int = 32  # evaluations per task
-    out: str = str(ROOT / "results" / "robust")
+    out: str = str(RESULTS / "robust")
     figures: bool = True
     quiet: bool = False
     engine: str = "auto"
@@ -51,8 +51,8 @@ class Options:
     workers: int | None = None
     serial: bool = False
     connect_timeout: float = 10.0
-    plant_fmu: str = str(DIST / "FlexibleJointPlant.fmu")
-    controller_fmu: str = str(DIST / "FlexibleJointController.fmu")
+    plant_fmu: str = str(PLANT_FMU)
+    controller_fmu: str = str(CONTROLLER_FMU)
     on_batch: object = None  # called with each finished evaluation batch (tests, monitoring)
 
     @property
