@@ -49,16 +49,10 @@ def benchmark(
             for reuse, loop in loops.items():
                 runs[reuse].append(_time(lambda loop=loop: loop.simulate(Step(1.0), horizon, h, TABLE_2[NDC])))
         state, reset = loops["state"], loops["reset"]
-        saved = state._states
-
-        def restore():
-            state.plant.set_state(saved[0], 0.0)
-            state.controller.set_state(saved[1], 0.0)
-
         back = {"state": [], "reset": []}
         for _ in range(restore_reps):
-            back["state"].append(_time(restore))
-            back["reset"].append(_time(reset._initialize))
+            back["state"].append(_time(state.cosim.restore))
+            back["reset"].append(_time(reset.cosim.reinitialize))
         used = state.engine
     finally:
         for loop in loops.values():

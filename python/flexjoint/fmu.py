@@ -1,7 +1,9 @@
 """A thin, fast layer over fmpy's FMU2Slave: variables by name, errors with the FMU's log.
 
-The ctypes functions that FMU2Slave loads are called directly with preallocated arrays
-(``Slave.port``), which keeps a communication step at a few microseconds.
+fmpy reads the model description, extracts and loads the binary and instantiates it; after that
+``Slave`` calls the FMU's C functions itself (``raw``), with preallocated arrays (``Slave.port``),
+which keeps a communication step at a few microseconds. ``check`` turns a status above
+fmi2Warning into an FmuError carrying the FMU's log; the co-simulation engines use both.
 """
 
 from __future__ import annotations
@@ -10,7 +12,7 @@ import ctypes
 import itertools
 import shutil
 import weakref
-from ctypes import byref
+from ctypes import CFUNCTYPE, byref, c_double, c_int, c_size_t, c_void_p
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -35,6 +37,28 @@ except Exception:  # pragma: no cover - platform without the proxy library
 from fmpy import calloc, free
 
 STATUS = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
+
+# Prototypes of the FMI 2 functions Slave calls, taking plain addresses (c_void_p) where the
+# standard has pointers: ctypes converts an int far faster than a typed array, and a ctypes array
+# or byref() is accepted as well. fmi2Component is the first argument of each.
+_ADDRESSES = CFUNCTYPE(c_int, c_void_p, c_void_p, c_size_t, c_void_p)  # vr[], nvr, value[]
+_COMPONENT = CFUNCTYPE(c_int, c_void_p)
+_STATE = CFUNCTYPE(c_int, c_void_p, c_void_p)  # fmi2FMUstate or a pointer to one
+PROTOTYPES = {
+    "fmi2GetReal": _ADDRESSES,
+    "fmi2SetReal": _ADDRESSES,
+    "fmi2GetInteger": _ADDRESSES,
+    "fmi2SetInteger": _ADDRESSES,
+    "fmi2DoStep": CFUNCTYPE(c_int, c_void_p, c_double, c_double, c_int),
+    "fmi2SetupExperiment": CFUNCTYPE(c_int, c_void_p, c_int, c_double, c_double, c_int, c_double),
+    "fmi2EnterInitializationMode": _COMPONENT,
+    "fmi2ExitInitializationMode": _COMPONENT,
+    "fmi2Reset": _COMPONENT,
+    "fmi2GetFMUstate": _STATE,
+    "fmi2SetFMUstate": _STATE,
+    "fmi2FreeFMUstate": _STATE,
+    "fmi2FreeInstance": CFUNCTYPE(None, c_void_p),
+}
 
 
 @dataclass
@@ -91,7 +115,13 @@ _ROUTER = fmi2CallbackLoggerTYPE(_route)  # module-level: lives as long as any F
 
 
 class Slave:
-    """One instance of a Co-Simulation FMU, created once and reused."""
+    """One instance of a Co-Simulation FMU, created once and reused.
+
+    What the co-simulation engines (cosim.py, native.py) need of it: ``component``, ``raw`` for
+    fmi2GetReal, fmi2SetReal and fmi2DoStep, ``check``, ``vr``/``port``, ``name`` and
+    ``description``. An FMI 3 edition (fmpy's FMU3Slave) would offer the same members, its
+    ``raw`` adapting fmi3GetFloat64/fmi3SetFloat64/fmi3DoStep to those three signatures.
+    """
 
     def __init__(self, path: str | Path, instance_name: str | None = None, logging_on: bool = False):
         self.path = Path(path)
@@ -118,7 +148,7 @@ class Slave:
             modelIdentifier=self.description.coSimulation.modelIdentifier,
             instanceName=self.name,
         )
-        self._f = self.fmu._functions
+        self._raw: dict[str, ctypes._CFuncPtr] = {}
         self.fmu.instantiate(callbacks=self._callbacks, loggingOn=logging_on)
         self.component = self.fmu.component
         self.time = 0.0
@@ -128,7 +158,19 @@ class Slave:
     def _on_log(self, status, category, message):
         self.log.append(LogRecord(status, (category or b"").decode(), (message or b"").decode(errors="replace")))
 
-    def _check(self, function: str, status: int) -> int:
+    def raw(self, name: str):
+        """The FMU's C function `name` (one of PROTOTYPES), with pointers passed as addresses."""
+        f = self._raw.get(name)
+        if f is None:
+            try:
+                prototype = PROTOTYPES[name]
+            except KeyError:
+                raise KeyError(f"Slave has no prototype for {name!r}") from None
+            f = self._raw[name] = prototype(ctypes.cast(getattr(self.fmu.dll, name), c_void_p).value)
+        return f
+
+    def check(self, function: str, status: int) -> int:
+        """The status of a call of `function`; above fmi2Warning an FmuError with the last log records."""
         if status > 1:
             raise FmuError(self.name, function, status, self.log[-20:])
         return status
@@ -144,15 +186,15 @@ class Slave:
         return Port(names, (fmi2ValueReference * n)(*(self.vr(x) for x in names)), (fmi2Real * n)())
 
     def read(self, port: Port) -> ctypes.Array:
-        self._check("fmi2GetReal", self._f["fmi2GetReal"](self.component, port.vrs, len(port), port.values))
+        self.check("fmi2GetReal", self.raw("fmi2GetReal")(self.component, port.vrs, len(port), port.values))
         return port.values
 
     def write(self, port: Port, values) -> None:
         port.values[:] = values
-        self._check("fmi2SetReal", self._f["fmi2SetReal"](self.component, port.vrs, len(port), port.values))
+        self.check("fmi2SetReal", self.raw("fmi2SetReal")(self.component, port.vrs, len(port), port.values))
 
     def do_step(self, t: float, h: float) -> None:
-        self._check("fmi2DoStep", self._f["fmi2DoStep"](self.component, t, h, 1))
+        self.check("fmi2DoStep", self.raw("fmi2DoStep")(self.component, t, h, 1))
         self.time = t + h
 
     # ---- by name ----------------------------------------------------------------------------
@@ -166,7 +208,7 @@ class Slave:
         if ints:
             vrs = (fmi2ValueReference * len(ints))(*(self.vr(k) for k in ints))
             vals = (fmi2Integer * len(ints))(*ints.values())
-            self._check("fmi2SetInteger", self._f["fmi2SetInteger"](self.component, vrs, len(ints), vals))
+            self.check("fmi2SetInteger", self.raw("fmi2SetInteger")(self.component, vrs, len(ints), vals))
 
     def _enum_value(self, name: str, value) -> int:
         if isinstance(value, str):
@@ -184,37 +226,38 @@ class Slave:
 
     def initialize(self, start_time: float = 0.0, tolerance: float | None = None, **parameters) -> None:
         """setupExperiment, enterInitializationMode, parameters, exitInitializationMode."""
-        f = self._f
-        self._check(
+        f = self.raw
+        self.check(
             "fmi2SetupExperiment",
-            f["fmi2SetupExperiment"](self.component, tolerance is not None, tolerance or 0.0, start_time, 0, 0.0),
+            f("fmi2SetupExperiment")(self.component, tolerance is not None, tolerance or 0.0, start_time, 0, 0.0),
         )
-        self._check("fmi2EnterInitializationMode", f["fmi2EnterInitializationMode"](self.component))
+        self.check("fmi2EnterInitializationMode", f("fmi2EnterInitializationMode")(self.component))
         if parameters:
             self.set(**parameters)
-        self._check("fmi2ExitInitializationMode", f["fmi2ExitInitializationMode"](self.component))
+        self.check("fmi2ExitInitializationMode", f("fmi2ExitInitializationMode")(self.component))
         self.time = start_time
 
     def reset(self) -> None:
-        self._check("fmi2Reset", self._f["fmi2Reset"](self.component))
+        self.check("fmi2Reset", self.raw("fmi2Reset")(self.component))
         self.log.clear()
 
     def get_state(self) -> fmi2FMUstate:
         state = fmi2FMUstate()
-        self._check("fmi2GetFMUstate", self._f["fmi2GetFMUstate"](self.component, byref(state)))
+        self.check("fmi2GetFMUstate", self.raw("fmi2GetFMUstate")(self.component, byref(state)))
         return state
 
     def set_state(self, state: fmi2FMUstate, time: float) -> None:
-        self._check("fmi2SetFMUstate", self._f["fmi2SetFMUstate"](self.component, state))
+        self.check("fmi2SetFMUstate", self.raw("fmi2SetFMUstate")(self.component, state))
         self.time = time
 
     def free_state(self, state: fmi2FMUstate) -> None:
-        self._check("fmi2FreeFMUstate", self._f["fmi2FreeFMUstate"](self.component, byref(state)))
+        self.check("fmi2FreeFMUstate", self.raw("fmi2FreeFMUstate")(self.component, byref(state)))
 
     def close(self) -> None:
         if self.component is not None:
-            self._f["fmi2FreeInstance"](self.component)
+            self.raw("fmi2FreeInstance")(self.component)
             self.component = None
+            self._raw.clear()  # the library is unloaded next: its addresses go stale
             self.fmu.freeLibrary()
             shutil.rmtree(self._unzipdir, ignore_errors=True)
             _SLAVES.pop(self._env_id, None)

@@ -2,7 +2,7 @@
 
 fmpy keeps doing what it is for (reading the model description, loading the binary,
 instantiating, initializing, FMU states); the library only runs the fixed-step Gauss-Seidel loop
-over the components and fmi2 functions fmpy holds (``FMU2Slave.component``, ``FMU2Slave.dll``).
+over the components and fmi2 functions of the Slaves (``Slave.component``, ``Slave.raw``).
 Its C ABI is documented in cosim-loop/include/cosim_loop.h; a wiring is a list of ops, each an
 fmi2GetReal into or an fmi2SetReal from a slice of the current row of a numpy buffer.
 
@@ -10,7 +10,7 @@ The library is built by scripts/build-fmus.sh (and so by scripts/run.sh) into di
 the masters use is their ``engine`` argument, by default ``$FLEXJOINT_ENGINE`` or ``"native"``:
 
 - ``"native"``: this library; if it is missing, NativeLibraryMissing says so and how to build it;
-- ``"python"``: the masters' Python loops (the reference the tests compare against);
+- ``"python"``: the Python loop of cosim.GaussSeidel (the reference the tests compare against);
 - ``"auto"``: native if the library is there, else the Python loop with a warning.
 """
 
@@ -189,7 +189,8 @@ def resolve_engine(engine: str | None) -> str:
 
 
 def _function(slave: Slave, name: str) -> int:
-    return ctypes.cast(getattr(slave.fmu.dll, name), c_void_p).value
+    """The address of the FMU's C function (the library calls it directly)."""
+    return ctypes.cast(slave.raw(name), c_void_p).value
 
 
 def _vr_array(vrs: Sequence[int]):
@@ -298,5 +299,5 @@ class NativeLoop:
 
     def raise_fmu_error(self, result: CosimResult) -> None:
         """Raises the FmuError the failing FMU's Slave raises for this status (with its log)."""
-        self.slaves[result.fmu]._check(FUNCTIONS[result.function], result.status)
+        self.slaves[result.fmu].check(FUNCTIONS[result.function], result.status)
         raise AssertionError(f"status {result.status} raised no FmuError")  # pragma: no cover

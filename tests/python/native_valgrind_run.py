@@ -39,7 +39,7 @@ with ClosedLoop(plant_fmu, controller_fmu, engine="native") as loop:
     except WiringRefused:
         pass
     try:
-        loop._native_loop().run(np.zeros((3, 7)), np.arange(3.0), np.ones(2))
+        loop.cosim.native_loop().run(np.zeros((3, 7)), np.arange(3.0), np.ones(2))
         raise AssertionError("a short row was not refused")
     except WiringRefused:
         pass

@@ -400,7 +400,7 @@ def test_an_inconsistent_buffer_is_refused(logged_slaves):
 def test_a_closed_instance_is_refused(plant_fmu_path, controller_fmu_path):
     loop = ClosedLoop(plant_fmu_path, controller_fmu_path, engine="native")
     loop.configure()
-    native_loop = loop._native_loop()
+    native_loop = loop.cosim.native_loop()
     loop.close()
     with pytest.raises(WiringRefused, match="plant is closed"):
         native_loop.run(*grid(3))
