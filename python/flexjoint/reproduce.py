@@ -147,7 +147,7 @@ class Settings:
     bench_reps: int = 30
     figures: bool = True
     quiet: bool = False
-    sliding_study: str = "full"  # paper 2's study (sliding_study.py): "full", "quick" or "off"
+    sliding_study: str = "full"  # paper 2's study (paper2/): "full", "quick" or "off"
 
     @classmethod
     def quick(cls, **overrides) -> Settings:
@@ -320,7 +320,7 @@ def _append_sliding_study(s: Settings) -> None:
     """Runs paper 2's study into <out>/sliding_study and points report.md at it."""
     from pathlib import Path
 
-    from .sliding_study import run
+    from .paper2 import run
 
     study = run(Path(s.out) / "sliding_study", quick=s.sliding_study == "quick")
     f = study["findings"]

@@ -9,7 +9,7 @@ import math
 import numpy as np
 import pytest
 
-from flexjoint import sliding_study, stability
+from flexjoint import paper2, stability
 from flexjoint.paper import PLANT
 
 CASES = [
@@ -37,7 +37,7 @@ def test_single_link_jacobian_from_the_fmu_equals_the_closed_form(label, plant, 
     print(f"{label}: max |ΔA| = {np.abs(a - a0).max():.2e}, max |ΔB| = {np.abs(b - b0).max():.2e}")
 
 
-def _arm_closed_form(arm: sliding_study.Arm):
+def _arm_closed_form(arm: paper2.Arm):
     """A, B of the arm at its equilibrium y0 (dq = dθ = 0, M(q)q'' = −g(q) − K(q − θ) = 0):
     there the Coriolis terms and the derivative of M(q)⁻¹ drop out."""
     y0 = arm.equilibrium()
@@ -66,16 +66,16 @@ def _arm_closed_form(arm: sliding_study.Arm):
 
 @pytest.mark.parametrize(
     "arm",
-    [sliding_study.Arm(), sliding_study.Arm(K=(300.0, 300.0)), sliding_study.Arm(m=(1.5, 0.7))],
+    [paper2.Arm(), paper2.Arm(K=(300.0, 300.0)), paper2.Arm(m=(1.5, 0.7))],
     ids=["default", "soft joints", "other masses"],
 )
 def test_arm_jacobian_from_the_fmu_equals_the_closed_form(arm):
-    a, b = sliding_study._arm_plant(arm)
+    a, b = paper2.arm_plant(arm)
     a0, b0 = _arm_closed_form(arm)
     assert _close(a, a0, 1e-11) and _close(b, b0, 1e-11), f"max |ΔA| {np.abs(a - a0).max():.3g}"
     # and the study's former finite differences of its own model agree to their accuracy
     y0 = arm.equilibrium()
-    fd = sliding_study.jacobian(lambda y: arm.f(y, np.zeros(2)), y0)
+    fd = paper2.jacobian(lambda y: arm.f(y, np.zeros(2)), y0)
     assert _close(a, fd, 1e-6)
     print(
         f"arm {arm.K}: max |ΔA| vs closed form {np.abs(a - a0).max():.2e}, "
@@ -84,8 +84,8 @@ def test_arm_jacobian_from_the_fmu_equals_the_closed_form(arm):
 
 
 def test_link_study_uses_the_plant_fmu():
-    link = sliding_study.Link(G=0.8)
-    a, b = sliding_study._link_plant(link)
+    link = paper2.Link(G=0.8)
+    a, b = paper2.link_plant(link)
     a0, b0 = stability.plant_matrices_closed_form({"m_link": 0.8 / (9.81 * 0.25)}, 0.0)
     assert _close(a, a0) and _close(b, b0)
 

@@ -151,7 +151,7 @@ def test_verdict_with_an_integrator_is_the_reproduction_s():
 
 
 def test_sliding_mode_verdict_matches_the_sliding_study_and_its_equilibrium_holds_gravity():
-    from flexjoint.sliding_study import Link, linearise_link
+    from flexjoint.paper2 import Link, linearise_link
 
     gains = {**linear.FMU_DEFAULTS[linear.SMC], "phi": 1.0, "gamma1": 0.02}
     lin = linearise_link(gains, Link(), 1e-3)  # its own finite-difference Jacobian, no gravity
@@ -167,7 +167,7 @@ def test_sliding_mode_verdict_matches_the_sliding_study_and_its_equilibrium_hold
     assert float(linear.static_torque(linear.SMC, g, e)) == pytest.approx(hold, rel=1e-12)
     # and the linearisation there agrees with a finite-difference one of the study's own model
     link = Link(G=0.8 * 9.81 * 0.25, J_l=plant["J_l"])
-    from flexjoint.sliding_study import jacobian, link_law
+    from flexjoint.paper2 import jacobian, link_law
 
     y0 = np.array([1.0 - e, 0.0, 1.0 - e + hold / PLANT["K"], 0.0])
     f = jacobian(lambda y: link_law(gains, y, 1.0, 0.0), y0)

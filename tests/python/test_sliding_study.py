@@ -1,4 +1,4 @@
-"""The sliding-mode study (flexjoint.sliding_study): its own model against the independent
+"""The sliding-mode study (flexjoint.paper2): its own model against the independent
 reference, its measures on signals with known answers, and a quick run (outputs and the key
 findings, as far as they have been verified to be robust)."""
 
@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 import arm2_reference as ref
-from flexjoint import sliding_study as study
+from flexjoint import paper2 as study
 
 
 def test_study_model_matches_the_independent_reference():

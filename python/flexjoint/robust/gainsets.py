@@ -8,7 +8,7 @@ Built in:
   experiment, read from its ``results/summary.json`` (skipped, with a note, when that file is not
   there: run ``python -m flexjoint reproduce`` first, as scripts/run.sh does);
 - ``sliding-study``: the sliding mode with the FMU's default gains and the boundary layer φ = 1 rad/s
-  of paper 2's study (sliding_study.py), instead of the chattering pure switching law.
+  of paper 2's study (flexjoint.paper2), instead of the chattering pure switching law.
 
 A gains file (TOML or JSON) adds sets of its own, one table each::
 

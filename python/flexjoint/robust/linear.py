@@ -12,7 +12,7 @@ linearised at θ* = θ_eq − e* and the law at e*:
 - sliding mode: inside the layer (|αe*| < φ) the switching term is s/φ·ρ, with
   ∂/∂e = (α/φ) ρ + (s*/φ) ρ' sgn e*,  ∂/∂ė = ρ/φ; outside it is sgn(s*)·ρ, with ∂/∂e = sgn(s*) ρ'
   sgn e*, ∂/∂ė = 0; the pure relay (φ = 0) at s* = 0 has no linearisation and is left out, as in
-  sliding_study.py. |ė| at ė = 0 has no derivative: its symmetric one, 0, is taken. The fast-mode
+  paper2/linear.py. |ė| at ė = 0 has no derivative: its symmetric one, 0, is taken. The fast-mode
   damping enters as −K2 (ω_m − ω_l).
 
 Sampled loop (MODEL.md §2): plant under zero-order hold, discretised exactly; torque = direct
