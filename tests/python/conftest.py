@@ -1,29 +1,171 @@
 """Shared fixtures for the Python tests of the FMUs.
 
-The FMUs are build products: `scripts/build-fmus.sh` writes them to <repo>/dist/. The test
-command builds dist/ first, so a missing FMU is a failure (never a skip).
+The FMUs are build products: `scripts/build-fmus.sh` writes them to <repo>/dist/<identifier>.fmu.
+The test command builds dist/ first, so a missing FMU is a failure (never a skip).
 
-Set FLEXIBLE_JOINT_PLANT_FMU=/path/to/FlexibleJointPlant.fmu (FLEXIBLE_JOINT_CONTROLLER_FMU=
-/path/to/FlexibleJointController.fmu) to test another file.
+Which FMUs there are is read from the FMU crates' own registration, the
+``[package.metadata.fmu]`` table of their Cargo.toml (``cargo metadata --no-deps``): the model
+identifier is the name of the crate's cdylib target, ``kind`` is "plant" or "controller",
+``partner`` the FMU it is coupled with in closed loops. The generic tests are parametrized over
+``FMUS``; finding none is a failure of each of them, never zero tests.
+
+``fmu_path(identifier)`` is dist/<identifier>.fmu, or the file named by the environment variable
+``fmu_env_var(identifier)`` to test another file: FLEXIBLE_JOINT_PLANT_FMU=/path/to/FlexibleJointPlant.fmu,
+FLEXIBLE_JOINT_CONTROLLER_FMU, FLEXIBLE_JOINT_ARM2_FMU, FLEXIBLE_JOINT_ARM2_CONTROLLER_FMU.
 """
 
 from __future__ import annotations
 
+import json
 import os
 import pathlib
 import re
 import subprocess
 import sys
+from dataclasses import dataclass
 
 import pytest
 
 REPO_ROOT = pathlib.Path(__file__).resolve().parents[2]
 DIST_DIR = REPO_ROOT / "dist"
-PLANT_FMU_NAME = "FlexibleJointPlant.fmu"
-CONTROLLER_FMU_NAME = "FlexibleJointController.fmu"
+PLANT = "FlexibleJointPlant"
+CONTROLLER = "FlexibleJointController"
+ARM2 = "FlexibleJointArm2"
+ARM2_CONTROLLER = "FlexibleJointArm2Controller"
 
 # Lines collected by the `report` fixture, printed in the terminal summary (visible with -q).
 _REPORT_LINES: list[str] = []
+
+
+# --------------------------------------------------------------------------- where the FMUs are
+
+
+def fmu_env_var(identifier: str) -> str:
+    """FlexibleJointArm2Controller -> FLEXIBLE_JOINT_ARM2_CONTROLLER_FMU."""
+    return "_".join(re.findall(r"[A-Z][a-z0-9]*", identifier)).upper() + "_FMU"
+
+
+def fmu_path(identifier: str) -> pathlib.Path:
+    """Where the FMU should be (it may be missing): the override, else dist/<identifier>.fmu."""
+    override = os.environ.get(fmu_env_var(identifier))
+    return pathlib.Path(override).resolve() if override else DIST_DIR / f"{identifier}.fmu"
+
+
+def missing_fmu_message(identifier: str) -> str:
+    env_var = fmu_env_var(identifier)
+    override = os.environ.get(env_var)
+    return (
+        f"{fmu_path(identifier)} not found. Build the FMUs first (scripts/build-fmus.sh writes dist/{identifier}.fmu)"
+        + (f"; {env_var} is set to {override!r}" if override else "")
+    )
+
+
+def required_fmu(identifier: str) -> pathlib.Path:
+    """fmu_path(identifier); fails the test (not skip) when the file is missing."""
+    path = fmu_path(identifier)
+    if not path.is_file():
+        pytest.fail(missing_fmu_message(identifier), pytrace=False)
+    return path
+
+
+# --------------------------------------------------------------------------- which FMUs there are
+
+
+@dataclass(frozen=True)
+class FmuEntry:
+    """One FMU as its crate registers it."""
+
+    identifier: str  # the model identifier: the crate's cdylib target
+    kind: str  # "plant" or "controller"
+    partner: str  # the identifier of the FMU it is coupled with in closed loops
+    package: str  # the Cargo package
+    crate_dir: pathlib.Path  # the folder of its Cargo.toml
+
+
+def parse_fmu_registrations(metadata: dict) -> list[FmuEntry]:
+    """The FMUs in `cargo metadata` output: packages with a metadata.fmu table, sorted by identifier.
+
+    A registration without exactly one cdylib target, or without kind or partner, is an error
+    (ValueError), not an FMU quietly left out."""
+    out = []
+    for package in metadata.get("packages", []):
+        table = (package.get("metadata") or {}).get("fmu")
+        if table is None:
+            continue
+        name = package.get("name", "?")
+        libs = [t["name"] for t in package.get("targets", []) if "cdylib" in t.get("crate_types", t.get("kind", []))]
+        if len(libs) != 1:
+            raise ValueError(f"package {name}: [package.metadata.fmu] needs exactly one cdylib target, found {libs}")
+        kind, partner = table.get("kind"), table.get("partner")
+        if kind not in ("plant", "controller") or not isinstance(partner, str) or not partner:
+            raise ValueError(f"package {name}: [package.metadata.fmu] needs kind = plant|controller and a partner")
+        crate_dir = pathlib.Path(package.get("manifest_path", "Cargo.toml")).parent
+        out.append(FmuEntry(libs[0], kind, partner, name, crate_dir))
+    return sorted(out, key=lambda e: e.identifier)
+
+
+def discover_fmus() -> tuple[list[FmuEntry], str]:
+    """(the registered FMUs, why the list is empty when it is) from `cargo metadata --no-deps`."""
+    command = ["cargo", "metadata", "--no-deps", "--format-version", "1"]
+    try:
+        done = subprocess.run(command, cwd=REPO_ROOT, capture_output=True, text=True, timeout=300)
+    except (OSError, subprocess.TimeoutExpired) as error:
+        return [], f"`{' '.join(command)}` did not run: {error}"
+    if done.returncode != 0:
+        return [], f"`{' '.join(command)}` exited {done.returncode}: {done.stderr.strip()[-2000:]}"
+    try:
+        found = parse_fmu_registrations(json.loads(done.stdout))
+    except ValueError as error:
+        return [], str(error)
+    if not found:
+        return [], "no package of the Cargo workspace has a [package.metadata.fmu] table"
+    return found, ""
+
+
+FMUS, FMU_DISCOVERY_PROBLEM = discover_fmus()
+
+
+@dataclass(frozen=True)
+class NoFmu:
+    """The parameter that stands in for the FMUs when none is found: its test fails with `reason`."""
+
+    reason: str
+
+
+def each_fmu(kind: str | None = None) -> list:
+    """Parameters for @pytest.mark.parametrize over the registered FMUs' identifiers (of one kind).
+
+    When there are none, a single NoFmu parameter, which fails its test (pytest_runtest_setup):
+    a parametrization over an empty list would pass on zero tests."""
+    found = [f.identifier for f in FMUS if kind is None or f.kind == kind]
+    if found:
+        return found
+    reason = f"no registered FMU of kind {kind!r}" if FMUS else FMU_DISCOVERY_PROBLEM or "none registered"
+    return [pytest.param(NoFmu(reason), id="no-FMU-discovered")]
+
+
+def pytest_runtest_setup(item):
+    callspec = getattr(item, "callspec", None)
+    for value in callspec.params.values() if callspec else ():
+        if isinstance(value, NoFmu):
+            pytest.fail(f"no FMU to test: {value.reason}", pytrace=False)
+
+
+def committed_description(entry: FmuEntry) -> pathlib.Path:
+    """The FMU's committed modelDescription.xml: next to its crate, or in modelDescription/<identifier>.xml."""
+    beside = entry.crate_dir / "modelDescription.xml"
+    return beside if beside.is_file() else REPO_ROOT / "modelDescription" / f"{entry.identifier}.xml"
+
+
+def registered(identifier: str) -> FmuEntry:
+    """The registration of this FMU (a test failure when it is not registered)."""
+    for entry in FMUS:
+        if entry.identifier == identifier:
+            return entry
+    pytest.fail(f"{identifier} is not registered ({FMU_DISCOVERY_PROBLEM or 'no [package.metadata.fmu] names it'})")
+
+
+# --------------------------------------------------------------------------- fixtures
 
 
 @pytest.fixture(scope="session")
@@ -34,54 +176,46 @@ def repo_root() -> pathlib.Path:
 @pytest.fixture(scope="session")
 def venv_bin() -> pathlib.Path:
     """bin/ of the Python environment running the tests (the project's .venv under the test command)."""
-    import sys
-
     return pathlib.Path(sys.executable).parent
 
 
-def _fmu_candidate(env_var: str, file_name: str) -> pathlib.Path:
-    override = os.environ.get(env_var)
-    return pathlib.Path(override).resolve() if override else DIST_DIR / file_name
+def _read_description(path: pathlib.Path):
+    import fmpy
+
+    # validate=False: the validation tests report schema problems; the other tests still run.
+    return fmpy.read_model_description(str(path), validate=False)
 
 
-def missing_fmu_message(path: pathlib.Path, env_var: str, file_name: str) -> str:
-    override = os.environ.get(env_var)
-    return f"{path} not found. Build the FMUs first (scripts/build-fmus.sh writes dist/{file_name})" + (
-        f"; {env_var} is set to {override!r}" if override else ""
-    )
+def _value_references(description) -> dict[str, int]:
+    """Variable name -> value reference, read from modelDescription.xml."""
+    return {v.name: v.valueReference for v in description.modelVariables}
 
 
 @pytest.fixture(scope="session")
 def plant_fmu_candidate() -> pathlib.Path:
     """Where the plant FMU should be (it may be missing)."""
-    return _fmu_candidate("FLEXIBLE_JOINT_PLANT_FMU", PLANT_FMU_NAME)
+    return fmu_path(PLANT)
 
 
 @pytest.fixture(scope="session")
-def plant_fmu_missing_message(plant_fmu_candidate) -> str:
-    return missing_fmu_message(plant_fmu_candidate, "FLEXIBLE_JOINT_PLANT_FMU", PLANT_FMU_NAME)
+def plant_fmu_missing_message() -> str:
+    return missing_fmu_message(PLANT)
 
 
 @pytest.fixture(scope="session")
-def plant_fmu_path(plant_fmu_candidate, plant_fmu_missing_message) -> pathlib.Path:
+def plant_fmu_path() -> pathlib.Path:
     """Path of the plant FMU; fails the test (not skip) when it is missing."""
-    if not plant_fmu_candidate.is_file():
-        pytest.fail(plant_fmu_missing_message, pytrace=False)
-    return plant_fmu_candidate
+    return required_fmu(PLANT)
 
 
 @pytest.fixture(scope="session")
 def plant_model_description(plant_fmu_path):
-    import fmpy
-
-    # validate=False: test_validate_fmu reports schema problems; the other tests still run.
-    return fmpy.read_model_description(str(plant_fmu_path), validate=False)
+    return _read_description(plant_fmu_path)
 
 
 @pytest.fixture(scope="session")
 def plant_vr(plant_model_description) -> dict[str, int]:
-    """Variable name -> value reference, read from modelDescription.xml."""
-    return {v.name: v.valueReference for v in plant_model_description.modelVariables}
+    return _value_references(plant_model_description)
 
 
 @pytest.fixture(scope="session")
@@ -96,23 +230,39 @@ def plant_unzip_dir(plant_fmu_path, tmp_path_factory) -> pathlib.Path:
 @pytest.fixture(scope="session")
 def controller_fmu_path() -> pathlib.Path:
     """Path of the controller FMU; fails the test (not skip) when it is missing."""
-    path = _fmu_candidate("FLEXIBLE_JOINT_CONTROLLER_FMU", CONTROLLER_FMU_NAME)
-    if not path.is_file():
-        pytest.fail(missing_fmu_message(path, "FLEXIBLE_JOINT_CONTROLLER_FMU", CONTROLLER_FMU_NAME), pytrace=False)
-    return path
+    return required_fmu(CONTROLLER)
 
 
 @pytest.fixture(scope="session")
 def controller_model_description(controller_fmu_path):
-    import fmpy
-
-    return fmpy.read_model_description(str(controller_fmu_path), validate=False)
+    return _read_description(controller_fmu_path)
 
 
 @pytest.fixture(scope="session")
 def controller_vr(controller_model_description) -> dict[str, int]:
-    """Variable name -> value reference of the controller, read from modelDescription.xml."""
-    return {v.name: v.valueReference for v in controller_model_description.modelVariables}
+    return _value_references(controller_model_description)
+
+
+@pytest.fixture(scope="session")
+def arm2_fmu_path() -> pathlib.Path:
+    """Path of FlexibleJointArm2.fmu; fails the test (not skip) when it is missing."""
+    return required_fmu(ARM2)
+
+
+@pytest.fixture(scope="session")
+def arm2_controller_fmu_path() -> pathlib.Path:
+    """Path of FlexibleJointArm2Controller.fmu; fails the test (not skip) when it is missing."""
+    return required_fmu(ARM2_CONTROLLER)
+
+
+@pytest.fixture(scope="session")
+def arm2_model_description(arm2_fmu_path):
+    return _read_description(arm2_fmu_path)
+
+
+@pytest.fixture(scope="session")
+def arm2_controller_model_description(arm2_controller_fmu_path):
+    return _read_description(arm2_controller_fmu_path)
 
 
 @pytest.fixture(scope="session")
@@ -163,43 +313,3 @@ def pytest_terminal_summary(terminalreporter, exitstatus, config):
         terminalreporter.section("measured numbers")
         for line in _REPORT_LINES:
             terminalreporter.write_line(line)
-
-
-# --------------------------------------------------------------------------- two-link arm FMUs
-# FLEXIBLE_JOINT_ARM2_FMU / FLEXIBLE_JOINT_ARM2_CONTROLLER_FMU override the dist/ paths.
-
-ARM2_FMU_NAME = "FlexibleJointArm2.fmu"
-ARM2_CONTROLLER_FMU_NAME = "FlexibleJointArm2Controller.fmu"
-
-
-def _required_fmu(env_var: str, file_name: str) -> pathlib.Path:
-    path = _fmu_candidate(env_var, file_name)
-    if not path.is_file():
-        pytest.fail(missing_fmu_message(path, env_var, file_name), pytrace=False)
-    return path
-
-
-@pytest.fixture(scope="session")
-def arm2_fmu_path() -> pathlib.Path:
-    """Path of FlexibleJointArm2.fmu; fails the test (not skip) when it is missing."""
-    return _required_fmu("FLEXIBLE_JOINT_ARM2_FMU", ARM2_FMU_NAME)
-
-
-@pytest.fixture(scope="session")
-def arm2_controller_fmu_path() -> pathlib.Path:
-    """Path of FlexibleJointArm2Controller.fmu; fails the test (not skip) when it is missing."""
-    return _required_fmu("FLEXIBLE_JOINT_ARM2_CONTROLLER_FMU", ARM2_CONTROLLER_FMU_NAME)
-
-
-@pytest.fixture(scope="session")
-def arm2_model_description(arm2_fmu_path):
-    import fmpy
-
-    return fmpy.read_model_description(str(arm2_fmu_path), validate=False)
-
-
-@pytest.fixture(scope="session")
-def arm2_controller_model_description(arm2_controller_fmu_path):
-    import fmpy
-
-    return fmpy.read_model_description(str(arm2_controller_fmu_path), validate=False)

@@ -12,7 +12,6 @@ import math
 
 import numpy as np
 import pytest
-from fmpy.validation import validate_fmu
 
 import arm2_reference as ref
 from flexjoint.fmu import FmuError, Slave
@@ -162,18 +161,6 @@ def test_reference_conserves_energy():
 
 
 # --------------------------------------------------------------------------- FlexibleJointArm2
-
-
-@pytest.mark.parametrize("which", ["arm", "controller"])
-def test_validate_fmu(which, arm2_fmu_path, arm2_controller_fmu_path):
-    path = arm2_fmu_path if which == "arm" else arm2_controller_fmu_path
-    problems = validate_fmu(str(path))
-    assert problems == [], f"validate_fmu found {len(problems)} problem(s): {problems}"
-
-
-@pytest.mark.parametrize("which", ["arm", "controller"])
-def test_fmutool_check(which, arm2_fmu_path, arm2_controller_fmu_path, fmutool_check):
-    fmutool_check(arm2_fmu_path if which == "arm" else arm2_controller_fmu_path)
 
 
 def test_arm_interface(arm2_model_description):

@@ -1,5 +1,6 @@
 """Tests of dist/FlexibleJointController.fmu (FMI 2.0 Co-Simulation) against docs/model.md §2: the
-interface, other tools (fmpy, fmutool, libcosim), parameter validation and the sampling semantics.
+interface, other tools (fmpy, libcosim), parameter validation and the sampling semantics (validation
+by fmpy and fmutool, as for every FMU: test_packaging.py).
 
 The control laws themselves are checked in closed loop by test_closed_loop.py; the oracle here is
 the same independent reference (sampled_reference.py).
@@ -13,7 +14,6 @@ import fmpy
 import numpy as np
 import pytest
 from fmpy.fmi1 import FMICallException
-from fmpy.validation import validate_fmu
 
 import sampled_reference as sr
 from flexjoint import ClosedLoop, FmuError, Slave, Step
@@ -25,17 +25,6 @@ DEFAULT_LAWS = {
     "CascadePPI": sr.CascadePPI(),
     "SlidingMode": sr.SlidingMode(),
 }
-
-
-def test_validate_fmu(controller_fmu_path):
-    problems = validate_fmu(str(controller_fmu_path))
-    for problem in problems:
-        print("  -", problem)
-    assert problems == [], f"validate_fmu found {len(problems)} problem(s): {problems}"
-
-
-def test_fmutool_check(controller_fmu_path, fmutool_check):
-    fmutool_check(controller_fmu_path)
 
 
 def test_interface_matches_spec(controller_model_description):

@@ -11,7 +11,6 @@ import dataclasses
 import fmpy
 import numpy as np
 import pytest
-from fmpy.validation import validate_fmu
 
 import reference as ref
 from plant_driver import OUTPUT_NAMES, run_plant
@@ -93,15 +92,6 @@ def test_plant_fmu_exists(plant_fmu_candidate, plant_fmu_missing_message):
     """Fails (with the path) when dist/FlexibleJointPlant.fmu was not built; the other tests then error."""
     assert plant_fmu_candidate.is_file(), plant_fmu_missing_message
     assert plant_fmu_candidate.stat().st_size > 0
-
-
-def test_validate_fmu(plant_fmu_path):
-    problems = validate_fmu(str(plant_fmu_path))
-    if problems:
-        print("fmpy.validation.validate_fmu problems:")
-        for problem in problems:
-            print("  -", problem)
-    assert problems == [], f"validate_fmu found {len(problems)} problem(s): {problems}"
 
 
 def test_interface_matches_spec(plant_model_description):
@@ -428,10 +418,6 @@ def test_get_set_fmu_state(plant_model_description, plant_unzip_dir):
 
 
 # --------------------------------------------------------------------------- other tools
-
-
-def test_fmutool_check(plant_fmu_path, fmutool_check):
-    fmutool_check(plant_fmu_path)
 
 
 def test_libcosim_execution(plant_fmu_path, plant_vr, report):
