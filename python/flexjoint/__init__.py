@@ -8,8 +8,9 @@ import os as _os
 for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     _os.environ.setdefault(_var, "1")
 
+from .cosim import GaussSeidel, Wiring  # noqa: E402
 from .fmu import FmuError, Slave  # noqa: E402
 from .master import ClosedLoop, Trajectory  # noqa: E402
 from .references import Sine, Step  # noqa: E402
 
-__all__ = ["ClosedLoop", "FmuError", "Sine", "Slave", "Step", "Trajectory"]
+__all__ = ["ClosedLoop", "FmuError", "GaussSeidel", "Sine", "Slave", "Step", "Trajectory", "Wiring"]

@@ -162,7 +162,10 @@ def _introduction() -> list[str]:
     """The task, the gains and the measures."""
     out: list[str] = []
     arm, g = Arm(), ARM_GAINS
-    assert g["gamma1"] == g["gamma2"], "the text says γ1 = γ2"
+    if g["gamma1"] == g["gamma2"]:
+        gamma12 = f"γ1 = γ2 = {g['gamma1']:g}"
+    else:
+        gamma12 = f"γ1 = {g['gamma1']:g}, γ2 = {g['gamma2']:g}"
     out.extend(["## Sliding-mode control of the flexible joints (paper 2)", ""])
     out.extend(
         [
@@ -170,7 +173,7 @@ def _introduction() -> list[str]:
             f"analytic, {HORIZON:g} s, communication step h = {H * 1e3:g} ms. Two-link arm FlexibleJointArm2 with its defaults ({arm.m[0]:g} kg, "
             f"{arm.l1:g} m links, rotors {arm.J[0]:g} kg·m², joints {arm.K[0]:g} N·m/rad) and FlexibleJointArm2Controller, coupled Gauss-Seidel by "
             f"`flexjoint.arm2` (docs/model.md §3). Gains are the controller's defaults kp = {g['kp']:g}, kv = {g['kv']:g}, γ0 = {g['gamma0']:g}, "
-            f"γ1 = γ2 = {g['gamma1']:g}, K2 = {g['K2']:g}, "
+            f"{gamma12}, K2 = {g['K2']:g}, "
             f"feedforward None, unless a row says otherwise. A run whose tracking error exceeds {MAX_ERROR:g} rad or whose "
             f"velocities exceed {MAX_VELOCITY:g} rad/s is stopped and reported as diverged.",
             "",
