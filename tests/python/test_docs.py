@@ -9,6 +9,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+from conftest import FMUS
+
 ROOT = Path(__file__).resolve().parents[2]
 
 
@@ -31,9 +33,10 @@ def test_variables_page_lists_every_variable_of_every_fmu():
 def test_cited_sections_of_the_model_page_exist():
     sections = set(re.findall(r"^## (\d+)\.", (ROOT / "docs" / "model.md").read_text(encoding="utf-8"), re.M))
     cited = set()
+    fmu_sources = {*ROOT.glob("fmu-*/src/*.rs"), *(p for f in FMUS for p in f.crate_dir.glob("src/**/*.rs"))}
     for path in [
         *ROOT.glob("python/**/*.py"),
-        *ROOT.glob("fmu-*/src/*.rs"),
+        *sorted(fmu_sources),  # wherever the registered FMU crates live
         *ROOT.glob("tests/**/*.py"),
         ROOT / "README.md",
     ]:
