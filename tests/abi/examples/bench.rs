@@ -7,14 +7,10 @@
 //! gravity) for a torque step from rest: with J = J_m + J_l and ω² = K(1/J_m + 1/J_l), the centre
 //! angle φ = τ t²/(2J) and the deflection δ = τ/(J_m ω²)·(1 − cos ωt) give
 //! θ_l = φ − (J_m/J)·δ and θ_m = φ + (J_l/J)·δ.
-#![allow(dead_code)] // the shared harness serves the tests too
-
-#[path = "../tests/common/mod.rs"]
-mod common;
 
 use std::time::Instant;
 
-use common::Fmu;
+use abi_tests::prelude::Fmu;
 
 const TAU: f64 = 0.1;
 
@@ -146,10 +142,10 @@ fn model_exchange_costs(model: &str, n: usize) {
             *lib.get::<NewDiscrete>(b"fmi2NewDiscreteStates").unwrap(),
         )
     };
-    let log = std::sync::Arc::new(common::Log::default());
+    let log = std::sync::Arc::new(abi_tests::prelude::Log::default());
     let c = fmu.instantiate_raw(&log, c"bench-me", fmi2ModelExchange, &fmu.guid, false);
     assert!(!c.is_null(), "{:?}", log.messages());
-    let inst = common::Instance { fmu, c, log };
+    let inst = abi_tests::prelude::Instance { fmu, c, log };
     inst.initialize(None, &[]);
     let nx = fmu.variables.iter().filter(|v| v.name.starts_with("der(")).count();
     let states: Vec<u32> = fmu
@@ -205,13 +201,14 @@ fn model_exchange_costs(model: &str, n: usize) {
 
 fn main() {
     if std::env::var_os("FMU_LIB_DIR").is_none() {
-        std::env::set_var("FMU_LIB_DIR", common::workspace_root().join("target/release"));
+        std::env::set_var("FMU_LIB_DIR", abi_tests::prelude::workspace_root().join("target/release"));
     }
     for (h, tol) in [(1e-3, None), (1e-4, None), (1e-2, None), (1e-3, Some(1e-12)), (1e-3, Some(1e-8))] {
         plant_step_cost(h, tol);
     }
     controller_costs();
     closed_loop_cost();
-    model_exchange_costs("FlexibleJointPlant", 200_000);
-    model_exchange_costs("FlexibleJointArm2", 200_000);
+    for fmu in Fmu::model_exchange_models() {
+        model_exchange_costs(&fmu.model, 200_000);
+    }
 }

@@ -1,3 +1,21 @@
-//! No library code: the integration tests in `tests/` load the built FMU shared libraries
-//! (`libFlexibleJointPlant.so`, ...) and drive their FMI 2.0 C ABI exactly as an importer would.
-//! Run them with `cargo test -p abi-tests`.
+//! The importer side of the ABI tests: find (and if needed build) an FMU's shared library,
+//! load it with `libloading`, read its model description, and drive instances through the C
+//! ABI with a logger that records every message. The integration tests in `tests/`, the
+//! `leak_cycles` program and the `bench` example use it as `abi_tests::...`.
+//!
+//! Nothing here knows a particular model: the FMUs come from the workspace's registry
+//! ([`locate::models`]) and `Fmu::load(model)` works the same way for any library built with
+//! `fmu_framework::export_fmu!`.
+#![allow(non_upper_case_globals)] // the standard's constant names, used in patterns
+
+pub mod api;
+pub mod calls;
+pub mod cycles;
+pub mod description;
+pub mod fmu;
+pub mod instance;
+pub mod locate;
+pub mod log;
+pub mod model_exchange;
+pub mod prelude;
+pub mod standard;

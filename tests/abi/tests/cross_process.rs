@@ -3,12 +3,10 @@
 //! bit-identically and ends in the byte-identical state; truncated, corrupted and foreign
 //! (another model's) blobs are refused over there too. Blobs travel through temporary files.
 
-mod common;
-
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use common::*;
+use abi_tests::prelude::*;
 use fmu_framework::ffi::*;
 
 /// Steps before the state is saved, and after.
@@ -54,7 +52,7 @@ fn blob_now(inst: &Instance) -> Vec<u8> {
 
 #[test]
 fn a_state_saved_in_one_process_continues_bit_identically_in_another() {
-    for (m, model) in MODELS.into_iter().enumerate() {
+    for (m, model) in models().into_iter().enumerate() {
         let fmu = Fmu::load(model);
         let inst = fmu.instantiate("saving process");
         inst.initialize(DEFAULT_TOLERANCE, &[]);
@@ -67,7 +65,7 @@ fn a_state_saved_in_one_process_continues_bit_identically_in_another() {
         std::fs::create_dir_all(&dir).expect("a temporary directory");
         let mut corrupted = blob.clone();
         corrupted[blob.len() / 2] ^= 0x04;
-        let other = Fmu::load(MODELS[(m + 1) % MODELS.len()]).instantiate("another model");
+        let other = Fmu::load(models()[(m + 1) % models().len()]).instantiate("another model");
         other.initialize(DEFAULT_TOLERANCE, &[]);
         let files: [(&str, &[u8]); 5] = [
             ("state.bin", &blob),

@@ -1,9 +1,7 @@
 //! FMU states: get/set, serialization, and the rejection of anything that is not a state of
 //! this instance (or a blob of this model) — never a crash.
 
-mod common;
-
-use common::*;
+use abi_tests::prelude::*;
 use fmu_framework::ffi::*;
 use fmu_framework::state_blob::crc32;
 

@@ -39,15 +39,13 @@
 //! last call before a crash).
 #![allow(non_upper_case_globals)] // the standard's constant names, used in patterns
 
-mod common;
-
 use std::collections::BTreeMap;
 use std::ffi::{CStr, CString};
 use std::ptr::{null, null_mut};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-use common::*;
+use abi_tests::prelude::*;
 use fmu_framework::ffi::*;
 use fmu_framework::state_blob::crc32;
 use Phase::*;
@@ -511,7 +509,8 @@ impl Fuzzer {
     }
 
     fn pick_model(&mut self) -> &'static Fmu {
-        Fmu::load(MODELS[self.rng.below(MODELS.len())])
+        let models = models();
+        Fmu::load(models[self.rng.below(models.len())])
     }
 
     fn instantiate(&mut self) {
@@ -521,7 +520,7 @@ impl Fuzzer {
         let (mut guid, mut ty, mut functions) = (fmu.guid.clone(), fmi2CoSimulation, true);
         let mut valid = true;
         match self.rng.below(40) {
-            0 => guid = Fmu::load(MODELS[self.rng.below(MODELS.len())]).guid.clone(),
+            0 => guid = self.pick_model().guid.clone(),
             1 => guid = "{00000000-0000-0000-0000-000000000000}".into(),
             // A plant serves Model Exchange too, but this fuzzer's shadow model is the
             // Co-Simulation machine: an ME instance of a plant is not made here (me.rs).
@@ -1362,7 +1361,7 @@ impl Slot {
 
 /// Runs `calls` FFI calls from `seed`; returns the fuzzer for its figures.
 fn fuzz(seed: u64, calls: u64) -> (Fuzzer, Duration) {
-    for model in MODELS {
+    for model in models() {
         Fmu::load(model); // builds outside the timing
     }
     let memory_before = memory_calls();
@@ -1418,7 +1417,7 @@ fn long_run_if_asked_for() {
 /// value) of every model, set alone to `f64::MAX` during initialization: the instance after
 /// fmi2ExitInitializationMode (if it accepted) with its outputs read, as an importer does.
 fn at_max_one_by_one(mut each: impl FnMut(&ScalarVariable, &Instance)) {
-    for model in MODELS {
+    for model in models() {
         let fmu = Fmu::load(model);
         let unbounded = fmu.variables.iter().filter(|v| {
             v.is_real() && matches!(v.causality.as_str(), "input" | "parameter") && v.min.is_none() && v.max.is_none()

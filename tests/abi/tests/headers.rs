@@ -3,8 +3,6 @@
 //! FMI 2.0 standard headers (`fmi-sys`); then the built library is driven through those
 //! header-typed bindings, with fmi-sys's own printf-style C logger.
 
-mod common;
-
 use std::any::type_name;
 use std::collections::BTreeSet;
 use std::ffi::{c_char, CStr, CString};
@@ -12,7 +10,7 @@ use std::marker::PhantomData;
 use std::mem::{align_of, offset_of, size_of};
 use std::sync::Mutex;
 
-use common::{assert_bit_identical, workspace_root, Api, Fmu, PLANT};
+use abi_tests::prelude::{assert_bit_identical, workspace_root, Api, Fmu, PLANT};
 use fmi_sys::fmi2 as sys;
 use fmu_framework::ffi;
 
@@ -107,7 +105,7 @@ mod event_info {
 fn callback_structure_is_read_as_the_header_lays_it_out() {
     unsafe extern "C" fn step_finished(_: ffi::fmi2ComponentEnvironment, _: ffi::fmi2Status) {}
     let ours = ffi::fmi2CallbackFunctions {
-        logger: common::Log::logger(),
+        logger: abi_tests::prelude::Log::logger(),
         allocateMemory: None,
         freeMemory: None,
         stepFinished: Some(step_finished),
@@ -390,14 +388,14 @@ fn the_signature_check_catches_wrong_signatures() {
     }
 }
 
-/// Every test in this crate calls the library through `common::Api`: its function pointer
+/// Every test in this crate calls the library through `abi_tests::prelude::Api`: its function pointer
 /// types must be the header's too.
 #[test]
 fn the_test_harness_calls_with_the_header_signatures() {
     let header = header_signatures();
     for (name, ours) in harness_signatures(&Fmu::load(PLANT).api) {
         let theirs = &header.iter().find(|(n, _)| *n == name).unwrap().1;
-        assert_eq!(&ours, theirs, "common::Api::{name} vs the header's {name}TYPE");
+        assert_eq!(&ours, theirs, "abi_tests::prelude::Api::{name} vs the header's {name}TYPE");
     }
 }
 
@@ -454,7 +452,7 @@ fn the_library_works_through_bindings_generated_from_the_headers() {
         ]
     };
     assert!(
-        !model_exchange_exports(&Fmu::load(common::CONTROLLER).path).contains(&true),
+        !model_exchange_exports(&Fmu::load(abi_tests::prelude::CONTROLLER).path).contains(&true),
         "a Co-Simulation-only FMU exports Model Exchange functions"
     );
     assert!(

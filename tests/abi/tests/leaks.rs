@@ -3,16 +3,14 @@
 //! and Model Exchange for the plants) leak nothing
 //! under valgrind (the `leak_cycles` program of this crate; valgrind is required).
 
-mod common;
-
 use std::process::Command;
 
-use common::*;
+use abi_tests::prelude::*;
 
 #[test]
 fn memory_callbacks_are_never_called() {
     let before = memory_calls();
-    for model in MODELS {
+    for model in models() {
         let fmu = Fmu::load(model);
         for k in 0..200 {
             leak_cycle(fmu, k);
@@ -51,7 +49,7 @@ fn three_hundred_cycles_per_model_leak_nothing_under_valgrind() {
             version.err()
         );
     };
-    for model in MODELS {
+    for model in models() {
         Fmu::load(model); // built now, not by the program under valgrind
     }
     let program = env!("CARGO_BIN_EXE_leak_cycles");

@@ -1,11 +1,9 @@
 //! The whole life cycle of `FlexibleJointPlant`, driven through the C ABI as an importer does.
 
-mod common;
-
 use std::ffi::CStr;
 use std::sync::Arc;
 
-use common::*;
+use abi_tests::prelude::*;
 use fmu_framework::ffi::*;
 
 fn plant() -> &'static Fmu {
@@ -44,8 +42,8 @@ fn life_cycle(inst: &Instance) -> Vec<(f64, Vec<f64>)> {
 #[test]
 fn model_description_is_the_documented_interface() {
     let fmu = plant();
-    let committed = std::fs::read_to_string(workspace_root().join("modelDescription").join(format!("{PLANT}.xml")))
-        .expect("committed model description");
+    let committed =
+        std::fs::read_to_string(registered(PLANT).model_description()).expect("committed model description");
     assert!(fmu.xml == committed, "the binary exports a model description that differs from the committed file");
     assert!(fmu.guid.starts_with('{') && fmu.guid.ends_with('}') && fmu.guid.len() == 38, "GUID {}", fmu.guid);
     let names = |causality| fmu.with_causality(causality).iter().map(|v| v.name.clone()).collect::<Vec<_>>();

@@ -4,12 +4,10 @@
 //! overwritten and freed); categories are declared ones, with the status that goes with them;
 //! two instances never log into each other's environment.
 
-mod common;
-
 use std::ffi::CStr;
 use std::sync::Arc;
 
-use common::*;
+use abi_tests::prelude::*;
 use fmu_framework::ffi::*;
 
 /// Instantiates with logging on from a heap buffer that is overwritten and freed right away,
@@ -37,7 +35,7 @@ fn instance_with_messages(fmu: &'static Fmu, name: &str) -> (Instance, usize) {
 
 #[test]
 fn the_logger_gets_the_environment_and_a_copy_of_the_instance_name() {
-    for model in MODELS {
+    for model in models() {
         let fmu = Fmu::load(model);
         let name = format!("{model} #1 (50% duty)");
         let (inst, theirs) = instance_with_messages(fmu, &name);
@@ -70,7 +68,7 @@ fn the_logger_gets_the_environment_and_a_copy_of_the_instance_name() {
 
 #[test]
 fn two_instances_log_into_their_own_environments() {
-    for model in MODELS {
+    for model in models() {
         let fmu = Fmu::load(model);
         let (a, _) = instance_with_messages(fmu, "A");
         let (b, _) = instance_with_messages(fmu, "B");

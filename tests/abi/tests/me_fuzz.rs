@@ -14,11 +14,9 @@
 //! `ME_FUZZ_ITERATIONS` (default 20 000) and `ME_FUZZ_SEED` (hex) choose the run.
 #![allow(non_upper_case_globals)]
 
-mod common;
-
 use std::ptr::null_mut;
 
-use common::*;
+use abi_tests::prelude::*;
 use fmu_framework::ffi::*;
 use Phase::*;
 

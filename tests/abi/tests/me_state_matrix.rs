@@ -4,8 +4,8 @@
 //!    Model Exchange ones) called with valid arguments in every state a Model Exchange instance
 //!    can reach (instantiated, initialization mode, event mode, continuous-time mode,
 //!    terminated, error; each reached by a real call sequence). The expected answer comes from
-//!    FMI 2.0.4 §3.2.3 as transcribed independently in `common::standard_allows_me` and
-//!    `common::standard_may_set_me`: fmi2OK where allowed (and the state the standard's
+//!    FMI 2.0.4 §3.2.3 as transcribed independently in `abi_tests::prelude::standard_allows_me` and
+//!    `abi_tests::prelude::standard_may_set_me`: fmi2OK where allowed (and the state the standard's
 //!    transition gives), else fmi2Error with a logStatusError message naming the function and
 //!    the state (or the variable, or "Model Exchange" for a Co-Simulation function), the
 //!    instance then in the error state and otherwise unchanged (read back from a serialized
@@ -20,14 +20,12 @@
 
 #![allow(non_upper_case_globals)]
 
-mod common;
-
 use std::cell::RefCell;
 use std::ffi::CStr;
 use std::ptr::{null, null_mut};
 use std::rc::Rc;
 
-use common::*;
+use abi_tests::prelude::*;
 use fmu_framework::ffi::*;
 use Phase::*;
 

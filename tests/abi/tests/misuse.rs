@@ -2,13 +2,11 @@
 //! instance to report through), changes nothing it should not, and leaves an instance that can
 //! still be read, reset and freed.
 
-mod common;
-
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::ptr::{null, null_mut};
 use std::sync::Arc;
 
-use common::*;
+use abi_tests::prelude::*;
 use fmu_framework::ffi::*;
 
 fn plant() -> &'static Fmu {

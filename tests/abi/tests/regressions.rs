@@ -12,11 +12,9 @@
 //! (5, the harness's own leak, is covered by running this suite under LeakSanitizer.)
 #![allow(non_upper_case_globals)] // the standard's constant names
 
-mod common;
-
 use std::sync::Arc;
 
-use common::*;
+use abi_tests::prelude::*;
 use fmu_framework::ffi::*;
 use fmu_framework::state_blob::crc32;
 
@@ -83,8 +81,8 @@ fn refused_everywhere(fmu: &'static Fmu, witness: &Instance, c: fmi2Component, w
 
 #[test]
 fn another_fmus_instance_is_refused_by_every_function_and_left_untouched() {
-    for a in MODELS {
-        for b in MODELS.into_iter().filter(|&b| b != a) {
+    for a in models() {
+        for b in models().into_iter().filter(|&b| b != a) {
             let (fa, fb) = (Fmu::load(a), Fmu::load(b));
             let foreign = running(fb, &format!("{b}-foreign"));
             let witness = running(fa, &format!("{a}-witness"));
@@ -102,7 +100,7 @@ fn another_fmus_instance_is_refused_by_every_function_and_left_untouched() {
 
 #[test]
 fn an_fmu_state_a_small_buffer_and_a_stack_address_are_no_components() {
-    for model in MODELS {
+    for model in models() {
         let fmu = Fmu::load(model);
         let witness = running(fmu, &format!("{model}-witness"));
         let mut state = witness.get_state();
@@ -150,7 +148,7 @@ fn a_message_about_a_bad_pointer_never_reaches_another_threads_instance() {
 
 #[test]
 fn a_double_free_is_refused_without_reading_freed_memory() {
-    for model in MODELS {
+    for model in models() {
         let fmu = Fmu::load(model);
         let witness = fmu.instantiate("witness");
         let log = Arc::new(Log::default());
@@ -171,7 +169,7 @@ fn a_double_free_is_refused_without_reading_freed_memory() {
 
 #[test]
 fn a_step_that_would_end_beyond_the_largest_time_is_refused() {
-    for model in MODELS {
+    for model in models() {
         let fmu = Fmu::load(model);
         let inst = fmu.instantiate("huge-time");
         inst.ok(inst.setup_experiment(None, f64::MAX, None), "fmi2SetupExperiment(startTime = MAX)");
@@ -202,7 +200,7 @@ fn a_step_that_would_end_beyond_the_largest_time_is_refused() {
 
 #[test]
 fn a_failed_step_leaves_a_state_that_serializes_and_reads_back() {
-    for model in MODELS {
+    for model in models() {
         let fmu = Fmu::load(model);
         let inst = running(fmu, "failing");
         let input = fmu.real_inputs()[0];
@@ -257,7 +255,7 @@ fn patched(blob: &[u8], at: usize, value: f64, flag: Option<(usize, u8)>) -> Vec
 
 #[test]
 fn a_state_with_a_tolerance_outside_0_1_is_refused() {
-    for model in MODELS {
+    for model in models() {
         let fmu = Fmu::load(model);
         let inst = fmu.instantiate("tolerance");
         inst.ok(inst.setup_experiment(Some(1e-8), 0.0, None), "fmi2SetupExperiment(tolerance = 1e-8)");
@@ -290,8 +288,11 @@ fn a_state_with_a_tolerance_outside_0_1_is_refused() {
 
 #[test]
 fn a_plant_state_with_an_integrator_tolerance_outside_0_1_is_refused() {
-    for model in [PLANT, ARM2] {
-        let fmu = Fmu::load(model);
+    // The plants are the models with an ODE face, integrated by the framework's solver.
+    let plants = Fmu::model_exchange_models();
+    assert!(!plants.is_empty(), "no FMU serves Model Exchange");
+    for fmu in plants {
+        let model = &fmu.model;
         let inst = running(fmu, "solver");
         let blob = snapshot(&inst);
         // The plants' internal values end with the solver's (next step, rtol, atol).

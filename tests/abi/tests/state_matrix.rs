@@ -3,7 +3,7 @@
 //! 1. The state axis: every exported FMI 2.0 function, called with valid arguments, in every
 //!    state an instance can reach (instantiated, initialization mode, step complete, terminated,
 //!    error; each reached by a real call sequence). Where the standard's table (FMI 2.0.4
-//!    §4.2.4, written down independently in `common::standard_allows`) allows the call, the
+//!    §4.2.4, written down independently in `abi_tests::prelude::standard_allows`) allows the call, the
 //!    answer is fmi2OK (fmi2Discard for a status this synchronous FMU does not have, fmi2Error
 //!    for a capability the model description does not declare); where it does not, fmi2Error
 //!    and a logStatusError message that names the function. The state afterwards is read back
@@ -20,14 +20,12 @@
 
 #![allow(non_upper_case_globals)] // the standard's constant names, used in patterns
 
-mod common;
-
 use std::cell::RefCell;
 use std::ffi::{CStr, CString};
 use std::ptr::{null, null_mut};
 use std::rc::Rc;
 
-use common::*;
+use abi_tests::prelude::*;
 use fmu_framework::ffi::*;
 use Phase::*;
 
@@ -750,7 +748,7 @@ fn with_stranger(cell: &Cell, kind: Stranger, f: impl FnOnce(fmi2FMUstate) -> fm
         }
         Stranger::OtherInstance | Stranger::OtherModel => {
             let model = match kind {
-                Stranger::OtherModel => MODELS.iter().copied().find(|&m| m != cell.fmu.model).expect("another model"),
+                Stranger::OtherModel => other_model(&cell.fmu.model),
                 _ => cell.fmu.model.as_str(),
             };
             let owner = Fmu::load(model).instantiate("owner of a stranger state");
@@ -1364,7 +1362,7 @@ fn argument_axis(fmu: &'static Fmu, roles: &Roles) -> Vec<Case> {
         (
             "another model's blob",
             |cell| {
-                let other = MODELS.iter().copied().find(|&m| m != cell.fmu.model).unwrap();
+                let other = other_model(&cell.fmu.model);
                 Cell::reach(Fmu::load(other), StepComplete).expect("another model").blob
             },
             "another model",
@@ -1404,7 +1402,7 @@ fn argument_axis(fmu: &'static Fmu, roles: &Roles) -> Vec<Case> {
                 Some(c"x"),
                 fmi2CoSimulation,
                 |cell| {
-                    let other = MODELS.iter().copied().find(|&m| m != cell.fmu.model).unwrap();
+                    let other = other_model(&cell.fmu.model);
                     Some(Fmu::load(other).guid.clone())
                 },
                 true,

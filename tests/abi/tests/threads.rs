@@ -3,17 +3,12 @@
 //! thread, or in lockstep on two) give each the results it gives alone, whatever happens to the
 //! other (FMU states taken and restored, errors, resets, another instance freed).
 
-mod common;
-
 use std::sync::Barrier;
 
-use common::*;
+use abi_tests::prelude::*;
 use fmu_framework::ffi::*;
 
 type Rows = Vec<(f64, Vec<f64>)>;
-
-/// The plant–controller pairs, coupled by name.
-const PAIRS: [(&str, &str); 2] = [(PLANT, CONTROLLER), (ARM2, ARM2_CONTROLLER)];
 
 /// A closed loop of `pair`: every controller input named like a plant output is that output
 /// (a measurement), the controller's other inputs are references (the first one at
@@ -71,7 +66,9 @@ const LOOPS: usize = 8;
 
 #[test]
 fn eight_loops_on_eight_threads_are_bit_identical_to_serial_runs() {
-    for pair in PAIRS {
+    let pairs = closed_loops();
+    assert!(!pairs.is_empty(), "no plant with a partner controller is registered");
+    for pair in pairs {
         let steps = 400;
         let serial: Vec<Rows> = (0..LOOPS).map(|k| closed_loop(pair, k, steps, None)).collect();
         let barrier = Barrier::new(LOOPS);
@@ -123,7 +120,7 @@ fn disturb(b: &Instance, j: usize) {
 #[test]
 fn interleaved_instances_never_share_state() {
     let n = 150;
-    for model in MODELS {
+    for model in models() {
         let (solo_a, solo_b) = (alone(model, 0, n), alone(model, 1000, n));
         assert_ne!(solo_a, solo_b, "{model}: A and B must differ for the test to mean anything");
         let fmu = Fmu::load(model);
@@ -147,7 +144,7 @@ fn interleaved_instances_never_share_state() {
 #[test]
 fn instances_on_two_threads_in_lockstep_never_share_state() {
     let n = 150;
-    for model in MODELS {
+    for model in models() {
         let solo = [alone(model, 0, n), alone(model, 1000, n)];
         let barrier = Barrier::new(2);
         let together: Vec<Rows> = std::thread::scope(|s| {

@@ -12,19 +12,18 @@
 //! The instances get counting allocateMemory/freeMemory callbacks; the FMUs declare
 //! canNotUseMemoryManagementFunctions="true", so both counts must be 0 (exit code 2 if not).
 
-#[path = "../../tests/common/mod.rs"]
-mod common;
-
 use std::time::Instant;
 
-use common::{leak_cycle, leak_cycle_me, memory_calls, Fmu, MODELS};
+use abi_tests::prelude::{leak_cycle, leak_cycle_me, memory_calls, models, Fmu};
 
 fn main() {
     let mut args = std::env::args().skip(1);
     let cycles: usize = args.next().map_or(10_000, |n| n.replace('_', "").parse().expect("CYCLES is a number"));
     let models: Vec<&str> = match args.next() {
-        Some(m) => vec![MODELS.into_iter().find(|&x| x == m).unwrap_or_else(|| panic!("{m} is none of {MODELS:?}"))],
-        None => MODELS.to_vec(),
+        Some(m) => {
+            vec![models().into_iter().find(|&x| x == m).unwrap_or_else(|| panic!("{m} is none of {:?}", models()))]
+        }
+        None => models(),
     };
     for model in &models {
         let fmu = Fmu::load(model);

@@ -1,0 +1,148 @@
+//! Finding the workspace's FMUs (from the registry) and their shared libraries, building a
+//! library when it is missing or older than its sources.
+
+use std::env;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::OnceLock;
+use std::time::SystemTime;
+
+use fmu_registry::{FmuCrate, Kind};
+
+/// The FMUs that a test about one model's physics names; generic tests iterate [`models`].
+pub const PLANT: &str = "FlexibleJointPlant";
+pub const CONTROLLER: &str = "FlexibleJointController";
+pub const ARM2: &str = "FlexibleJointArm2";
+pub const ARM2_CONTROLLER: &str = "FlexibleJointArm2Controller";
+
+pub fn workspace_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..").canonicalize().expect("workspace root")
+}
+
+fn target_dir() -> PathBuf {
+    match env::var_os("CARGO_TARGET_DIR") {
+        Some(dir) => workspace_root().join(dir),
+        None => workspace_root().join("target"),
+    }
+}
+
+pub fn library_file_name(model: &str) -> String {
+    format!("{}{model}{}", env::consts::DLL_PREFIX, env::consts::DLL_SUFFIX)
+}
+
+/// Every FMU the workspace registers (`[package.metadata.fmu]` in a crate manifest, read by
+/// `fmu_registry::discover`), sorted by identifier; read once per process. An empty registry
+/// is an error: a test over "every FMU" must not pass by testing none.
+pub fn registry() -> &'static [FmuCrate] {
+    static REGISTRY: OnceLock<Vec<FmuCrate>> = OnceLock::new();
+    REGISTRY.get_or_init(|| {
+        let root = workspace_root();
+        let fmus = fmu_registry::discover(&root).unwrap_or_else(|e| panic!("the FMU registry: {e}"));
+        assert!(!fmus.is_empty(), "no crate under {} registers an FMU ([package.metadata.fmu])", root.display());
+        fmus
+    })
+}
+
+/// The model identifiers of the FMUs under test: every registered FMU, or those named in
+/// `$ABI_MODELS` (comma-separated, each of them registered) to test a few, as the proof that a
+/// new FMU folder is enough does (`scripts/fifth-fmu.sh`).
+pub fn models() -> Vec<&'static str> {
+    let all = registry().iter().map(|f| f.identifier.as_str());
+    match env::var("ABI_MODELS") {
+        Ok(chosen) if !chosen.trim().is_empty() => {
+            let chosen: Vec<&str> = chosen.split(',').map(str::trim).collect();
+            for name in &chosen {
+                assert!(registry().iter().any(|f| f.identifier == *name), "ABI_MODELS: {name} is not a registered FMU");
+            }
+            all.filter(|m| chosen.contains(m)).collect()
+        }
+        _ => all.collect(),
+    }
+}
+
+/// A registered FMU other than `model` (for "another model's state/GUID" cases).
+pub fn other_model(model: &str) -> &'static str {
+    let other = registry().iter().find(|f| f.identifier != model);
+    other.map(|f| f.identifier.as_str()).unwrap_or_else(|| panic!("{model} is the only registered FMU"))
+}
+
+/// The registered FMU whose model identifier is `model`.
+pub fn registered(model: &str) -> &'static FmuCrate {
+    let fmu = registry().iter().find(|f| f.identifier == model);
+    fmu.unwrap_or_else(|| panic!("no crate registers the FMU {model} ([package.metadata.fmu])"))
+}
+
+/// Each plant under test with the controller its manifest names as `partner` (either side may
+/// name the other).
+pub fn closed_loops() -> Vec<(&'static str, &'static str)> {
+    let partner = |f: &'static FmuCrate| {
+        f.partner
+            .as_deref()
+            .map(|p| registered(p))
+            .or_else(|| registry().iter().find(|g| g.partner.as_deref() == Some(f.identifier.as_str())))
+    };
+    models()
+        .into_iter()
+        .map(registered)
+        .filter(|f| f.kind == Kind::Plant)
+        .filter_map(|p| Some((p.identifier.as_str(), partner(p)?.identifier.as_str())))
+        .collect()
+}
+
+fn newest_source(dirs: &[PathBuf]) -> SystemTime {
+    fn walk(path: &Path, newest: &mut SystemTime) {
+        let Ok(meta) = std::fs::metadata(path) else { return };
+        if meta.is_dir() {
+            for entry in std::fs::read_dir(path).into_iter().flatten().flatten() {
+                walk(&entry.path(), newest);
+            }
+        } else if path.extension().is_some_and(|e| e == "rs" || e == "toml") {
+            *newest = (*newest).max(meta.modified().unwrap_or(SystemTime::UNIX_EPOCH));
+        }
+    }
+    let mut newest = SystemTime::UNIX_EPOCH;
+    for dir in dirs {
+        walk(&dir.join("src"), &mut newest);
+        walk(&dir.join("Cargo.toml"), &mut newest);
+    }
+    newest
+}
+
+fn modified(path: &Path) -> Option<SystemTime> {
+    std::fs::metadata(path).and_then(|m| m.modified()).ok()
+}
+
+/// Where the library of `model` is: `$FMU_LIB_DIR` if set (used as is, never built); else
+/// `target/debug`, then `target/release` (the other way round in a release build of the tests),
+/// skipping a library older than the sources of its crate and of the framework. If none is
+/// usable, `cargo build -p <package>` (with `--release` in a release build) makes one.
+/// Call under the lock of [`Fmu::load`], so that a process builds each library at most once.
+pub(crate) fn locate_or_build(model: &str) -> PathBuf {
+    let file = library_file_name(model);
+    if let Some(dir) = env::var_os("FMU_LIB_DIR") {
+        let path = PathBuf::from(dir).join(&file);
+        assert!(path.is_file(), "FMU_LIB_DIR is set, but {} does not exist", path.display());
+        return path;
+    }
+    let fmu = registered(model);
+    let (package, package_dir) = (&fmu.package, fmu.dir.clone());
+    // The FMU's own crate and every shared crate it may build on (framework, physics).
+    let shared = std::fs::read_dir(workspace_root().join("crates")).expect("crates/").flatten().map(|e| e.path());
+    let sources = newest_source(&std::iter::once(package_dir).chain(shared).collect::<Vec<_>>());
+    // The profile of this test build first: `cargo test --release` measures release FMUs.
+    let profiles = if cfg!(debug_assertions) { ["debug", "release"] } else { ["release", "debug"] };
+    let candidates = profiles.map(|profile| target_dir().join(profile).join(&file));
+    if let Some(path) = candidates.iter().find(|p| modified(p).is_some_and(|t| t >= sources)) {
+        return path.clone();
+    }
+    let cargo = env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+    let mut args = vec!["build", "-p", package];
+    if profiles[0] == "release" {
+        args.push("--release");
+    }
+    eprintln!("abi-tests: {file} is missing or older than its sources; running cargo {}", args.join(" "));
+    let status = Command::new(cargo).args(&args).current_dir(workspace_root()).status().expect("cannot run cargo");
+    assert!(status.success(), "cargo {} failed", args.join(" "));
+    assert!(candidates[0].is_file(), "cargo build -p {package} did not produce {}", candidates[0].display());
+    candidates[0].clone()
+}

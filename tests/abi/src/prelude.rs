@@ -1,0 +1,17 @@
+//! Everything a test binary needs, for `use abi_tests::prelude::*`.
+
+pub use crate::api::{Api, MeApi};
+pub use crate::calls::{component_calls, ArrayFn, ComponentCall, Values, ARRAY_FUNCTIONS};
+pub use crate::cycles::{leak_cycle, leak_cycle_me};
+pub use crate::description::ScalarVariable;
+pub use crate::fmu::{Fmu, Roles};
+pub use crate::instance::{assert_bit_identical, input_value, Instance, DEFAULT_TOLERANCE};
+pub use crate::locate::{
+    closed_loops, library_file_name, models, other_model, registered, registry, workspace_root, ARM2, ARM2_CONTROLLER,
+    CONTROLLER, PLANT,
+};
+pub use crate::log::{memory_calls, Log, LogRecord};
+pub use crate::model_exchange::MeRows;
+pub use crate::standard::{
+    blob_phase, blob_time, standard_allows, standard_allows_me, standard_may_set, standard_may_set_me, Phase,
+};
