@@ -10,6 +10,7 @@
 
 pub mod api;
 pub mod calls;
+pub mod cells;
 pub mod cycles;
 pub mod description;
 pub mod fmu;

@@ -1,10 +1,10 @@
-//! The misuse matrix, for every FMU of the workspace.
+//! The misuse matrix, for every FMU the workspace registers (`abi_tests::locate::models`).
 //!
 //! 1. The state axis: every exported FMI 2.0 function, called with valid arguments, in every
 //!    state an instance can reach (instantiated, initialization mode, step complete, terminated,
 //!    error; each reached by a real call sequence). Where the standard's table (FMI 2.0.4
-//!    §4.2.4, written down independently in `abi_tests::prelude::standard_allows`) allows the call, the
-//!    answer is fmi2OK (fmi2Discard for a status this synchronous FMU does not have, fmi2Error
+//!    §4.2.4, written down independently in `abi_tests::standard::standard_allows`) allows the
+//!    call, the answer is fmi2OK (fmi2Discard for a status this synchronous FMU does not have, fmi2Error
 //!    for a capability the model description does not declare); where it does not, fmi2Error
 //!    and a logStatusError message that names the function. The state afterwards is read back
 //!    from a serialized FMU state and must be the one the standard's transition gives (the error
@@ -14,676 +14,23 @@
 //!    initialization, bad doStep arguments, freed and foreign FMU states, bad blobs, bad
 //!    fmi2Instantiate arguments, unknown log categories and status kinds.
 //!
-//! Nothing here names a model's variable: the roles (an input, an output, a tunable and a fixed
-//! parameter, an enumeration) come from each model description. Every failing cell is
-//! collected, so one run lists every defect.
+//! Nothing here names a model or a variable: the roles (an input, an output, a tunable and a
+//! fixed parameter, an enumeration) come from each model description, and so do the expected
+//! cell counts ([`ARGUMENT_AXES`]). The cells are built and run by `abi_tests::cells`, shared
+//! with the Model Exchange matrix. Every failing cell is collected, so one run lists every
+//! defect.
 
 #![allow(non_upper_case_globals)] // the standard's constant names, used in patterns
 
-use std::cell::RefCell;
 use std::ffi::{CStr, CString};
 use std::ptr::{null, null_mut};
-use std::rc::Rc;
 
+use abi_tests::cells::{self, call, case, Call, Case, Cell, Expect, Interface};
 use abi_tests::prelude::*;
 use fmu_framework::ffi::*;
 use Phase::*;
 
-/// What a cell must answer.
-#[derive(Clone, Copy, Debug, PartialEq)]
-enum Expect {
-    Ok,
-    Discard,
-    /// fmi2Error and a logStatusError message (status fmi2Error) naming the function.
-    Error,
-    /// fmi2Error and the instance unchanged. Nothing is logged when there is no instance to log
-    /// through (fmi2Instantiate without callbacks); a call with a NULL component is told through
-    /// the latest instance of the FMU made on the calling thread: the cell's (see `run`).
-    Refused,
-    /// fmi2FreeInstance returned (it has no result).
-    Returned,
-}
-
-/// What a call of a function without a result reports.
-const VOID: fmi2Status = 0xFFFF;
-
-/// What a cell's call works on: a fresh instance in the wanted state, a live FMU state of that
-/// instance (taken in that state) and the same state serialized.
-struct Cell {
-    fmu: &'static Fmu,
-    roles: Roles,
-    inst: Instance,
-    state: fmi2FMUstate,
-    blob: Vec<u8>,
-    /// The FMU's time (fmi2LastSuccessfulTime) in this state.
-    time: f64,
-    /// What the call itself found wrong (values read back, pointers written).
-    problems: RefCell<Vec<String>>,
-}
-
-impl Cell {
-    fn c(&self) -> fmi2Component {
-        self.inst.c
-    }
-    fn api(&self) -> &'static Api {
-        &self.fmu.api
-    }
-    fn problem(&self, text: String) {
-        self.problems.borrow_mut().push(text);
-    }
-    /// Reads one Real back (in a state where fmi2GetReal is allowed) and compares it.
-    fn expect_value(&self, v: &ScalarVariable, expected: f64) {
-        match self.inst.get_real(&[v.vr]) {
-            Ok(x) if x[0].to_bits() == expected.to_bits() => {}
-            other => self.problem(format!("{} reads {other:?}, expected {expected}", v.name)),
-        }
-    }
-
-    /// A new instance, brought to `phase` by the standard's call sequence.
-    fn reach(fmu: &'static Fmu, phase: Phase) -> Result<Cell, String> {
-        let inst = fmu.instantiate(&format!("{} in {phase:?}", fmu.model));
-        let h = fmu.step_size;
-        let mut time = 0.0;
-        let step = |what: &str, status: fmi2Status| match status {
-            fmi2OK => Ok(()),
-            s => Err(format!("reaching {phase:?}: {what} = {s}: {:?}", inst.log.errors())),
-        };
-        if phase != Instantiated {
-            step("fmi2SetupExperiment", inst.setup_experiment(None, 0.0, None))?;
-            step("fmi2EnterInitializationMode", inst.enter_initialization_mode())?;
-        }
-        if matches!(phase, StepComplete | Terminated | Error) {
-            step("fmi2ExitInitializationMode", inst.exit_initialization_mode())?;
-            step("fmi2DoStep", inst.do_step(0.0, h))?;
-            time = h;
-        }
-        if phase == Terminated {
-            step("fmi2Terminate", inst.terminate())?;
-        }
-        if phase == Error && inst.do_step(time, -h) != fmi2Error {
-            return Err("fmi2DoStep with h < 0 was accepted".into());
-        }
-        match inst.phase() {
-            Ok(p) if p == phase => {}
-            other => return Err(format!("the call sequence for {phase:?} led to {other:?}")),
-        }
-        let state = inst.get_state();
-        let blob = inst.serialize(state).map_err(|s| format!("fmi2SerializeFMUstate in {phase:?} = {s}"))?;
-        inst.log.clear();
-        Ok(Cell { fmu, roles: fmu.roles(), inst, state, blob, time, problems: RefCell::default() })
-    }
-}
-
-/// A call with valid arguments, taking the component separately so that the same call is
-/// also made with a NULL component.
-type Call = Rc<dyn Fn(&Cell, fmi2Component) -> fmi2Status>;
-
-struct Case {
-    label: String,
-    function: &'static str,
-    phase: Phase,
-    expect: Expect,
-    /// Words the error message must contain besides the function's name.
-    words: Vec<String>,
-    /// The state afterwards; `None` when the call frees the instance.
-    after: Option<Phase>,
-    /// The call is made with NULL instead of the cell's component; the refusal is logged through
-    /// the cell's instance, the latest of its FMU made on this thread.
-    null_component: bool,
-    call: Call,
-}
-
-fn case(function: &'static str, phase: Phase, label: impl Into<String>, expect: Expect, call: Call) -> Case {
-    let after = match expect {
-        Expect::Error => Some(Error),
-        _ => Some(phase),
-    };
-    Case { label: label.into(), function, phase, expect, words: Vec::new(), after, null_component: false, call }
-}
-
-impl Case {
-    fn words(mut self, words: &[&str]) -> Case {
-        self.words = words.iter().map(|w| w.to_string()).collect();
-        self
-    }
-    fn after(mut self, after: Option<Phase>) -> Case {
-        self.after = after;
-        self
-    }
-}
-
-fn call(f: impl Fn(&Cell, fmi2Component) -> fmi2Status + 'static) -> Call {
-    Rc::new(f)
-}
-
-fn status_name(s: fmi2Status) -> String {
-    match s {
-        fmi2OK => "fmi2OK".into(),
-        fmi2Warning => "fmi2Warning".into(),
-        fmi2Discard => "fmi2Discard".into(),
-        fmi2Error => "fmi2Error".into(),
-        fmi2Fatal => "fmi2Fatal".into(),
-        fmi2Pending => "fmi2Pending".into(),
-        VOID => "(returned)".into(),
-        other => format!("status {other}"),
-    }
-}
-
-/// What is wrong with one cell's answer: against the standard (status, a logged reason, the
-/// state afterwards), and in the wording of the reason (it names the function called).
-#[derive(Default)]
-struct Verdict {
-    semantics: Vec<String>,
-    naming: Vec<String>,
-}
-
-/// Runs one cell.
-fn run(fmu: &'static Fmu, case: &Case) -> Verdict {
-    let cell = match Cell::reach(fmu, case.phase) {
-        Ok(cell) => cell,
-        Err(e) => return Verdict { semantics: vec![e], naming: Vec::new() },
-    };
-    let c = if case.null_component { null_mut() } else { cell.c() };
-    let status = (case.call)(&cell, c);
-    let records = cell.inst.log.records();
-    let mut problems = cell.problems.take();
-
-    let expected = match case.expect {
-        Expect::Ok => fmi2OK,
-        Expect::Discard => fmi2Discard,
-        Expect::Error | Expect::Refused => fmi2Error,
-        Expect::Returned => VOID,
-    };
-    if status != expected {
-        problems.push(format!("answered {}, expected {}", status_name(status), status_name(expected)));
-    }
-    let is_error = |r: &&LogRecord| r.status == fmi2Error || r.category == "logStatusError";
-    let errors: Vec<&LogRecord> = records.iter().filter(is_error).collect();
-    let mut naming = Vec::new();
-    if case.expect == Expect::Error || case.null_component {
-        let explains = |r: &&&LogRecord| {
-            r.category == "logStatusError"
-                && r.status == fmi2Error
-                && case.words.iter().all(|w| r.message.contains(w.as_str()))
-        };
-        let messages: Vec<&str> = errors.iter().map(|r| r.message.as_str()).collect();
-        match errors.iter().find(|r| explains(r)) {
-            None => problems.push(format!("no logStatusError message with {:?}; logged: {messages:?}", case.words)),
-            Some(r) if !r.message.contains(case.function) => {
-                naming.push(format!("{:?} does not name {}", r.message, case.function))
-            }
-            Some(_) => {}
-        }
-    } else if !errors.is_empty() {
-        problems
-            .push(format!("unexpected error messages: {:?}", errors.iter().map(|r| &r.message).collect::<Vec<_>>()));
-    }
-    for r in &records {
-        // A refused fmi2Instantiate logs under the name it was given.
-        let name_ok = case.function == "fmi2Instantiate" || r.instance_name.starts_with(&fmu.model);
-        if r.environment != cell.inst.log.environment() || !name_ok {
-            problems.push(format!(
-                "logger called with environment {:#x} and instance name {:?}",
-                r.environment, r.instance_name
-            ));
-        }
-        if !fmu.log_categories.contains(&r.category) {
-            problems.push(format!("undeclared log category {}", r.category));
-        }
-    }
-    match case.after {
-        None => cell.inst.release_freed(), // freed by the call
-        Some(after) => match cell.inst.phase() {
-            Ok(p) if p == after => {}
-            other => problems.push(format!("state afterwards {other:?}, expected {after:?}")),
-        },
-    }
-    Verdict { semantics: problems, naming }
-}
-
-// ---- 1. the state axis ----------------------------------------------------------------------
-
-/// A function called with valid arguments, and what it does where the standard allows it.
-struct Row {
-    function: &'static str,
-    label: String,
-    /// Where the standard allows this very call (the function's column of the table, narrowed
-    /// by the table's footnotes for the variable set).
-    allowed: fn(&Roles, Phase) -> bool,
-    /// The answer where allowed.
-    answer: Expect,
-    /// The state a successful call leads to.
-    effect: fn(Phase) -> Phase,
-    /// The call frees the instance.
-    frees: bool,
-    call: Call,
-}
-
-fn row(function: &'static str, label: impl Into<String>, call: Call) -> Row {
-    Row { function, label: label.into(), allowed: |_, _| true, answer: Expect::Ok, effect: |p| p, frees: false, call }
-}
-
-impl Row {
-    fn answer(mut self, answer: Expect) -> Row {
-        self.answer = answer;
-        self
-    }
-    fn effect(mut self, effect: fn(Phase) -> Phase) -> Row {
-        self.effect = effect;
-        self
-    }
-    fn allowed(mut self, allowed: fn(&Roles, Phase) -> bool) -> Row {
-        self.allowed = allowed;
-        self
-    }
-}
-
-/// The status kinds, with the one function of the family each belongs to (FMI 2.0 §4.2.3).
-const STATUS_KINDS: [(fmi2StatusKind, &str); 4] = [
-    (fmi2DoStepStatus, "fmi2DoStepStatus"),
-    (fmi2PendingStatus, "fmi2PendingStatus"),
-    (fmi2LastSuccessfulTime, "fmi2LastSuccessfulTime"),
-    (fmi2Terminated, "fmi2Terminated"),
-];
-
-fn ok_if(condition: bool) -> fmi2Status {
-    if condition {
-        fmi2OK
-    } else {
-        fmi2Error
-    }
-}
-
-fn name_of(v: Option<&ScalarVariable>) -> &str {
-    v.map_or("(none: n = 0)", |v| v.name.as_str())
-}
-
-/// fmi2SetReal of `v` to its start value; an empty request without `v`.
-fn set_start(cell: &Cell, c: fmi2Component, v: Option<&ScalarVariable>) -> fmi2Status {
-    let (vr, n, x) = v.map_or((0, 0, 0.0), |v| (v.vr, 1, v.start.expect("start")));
-    unsafe { (cell.api().fmi2SetReal)(c, &vr, n, &x) }
-}
-
-/// Every exported function with valid arguments. `roles` decides which variables are used;
-/// the Integer accessors use the model's enumeration, or an empty request if it has none.
-fn rows(roles: &Roles) -> Vec<Row> {
-    /// The request for an optional variable: its vr, or an empty one.
-    fn vr_of(v: Option<&'static ScalarVariable>) -> (Vec<u32>, usize) {
-        v.map_or((vec![0], 0), |v| (vec![v.vr], 1))
-    }
-    let mut rows = vec![
-        row(
-            "fmi2GetTypesPlatform",
-            "fmi2GetTypesPlatform",
-            call(|cell, _| ok_if(unsafe { CStr::from_ptr((cell.api().fmi2GetTypesPlatform)()) } == c"default")),
-        ),
-        row(
-            "fmi2GetVersion",
-            "fmi2GetVersion",
-            call(|cell, _| ok_if(unsafe { CStr::from_ptr((cell.api().fmi2GetVersion)()) } == c"2.0")),
-        ),
-        row(
-            "fmi2Instantiate",
-            "fmi2Instantiate (a second instance)",
-            call(|cell, _| {
-                let other =
-                    cell.fmu.instantiate_raw(&cell.inst.log, c"second", fmi2CoSimulation, &cell.fmu.guid, false);
-                if other.is_null() {
-                    return fmi2Error;
-                }
-                unsafe { (cell.api().fmi2FreeInstance)(other) };
-                fmi2OK
-            }),
-        ),
-        Row {
-            frees: true,
-            answer: Expect::Returned,
-            ..row(
-                "fmi2FreeInstance",
-                "fmi2FreeInstance",
-                call(|cell, c| {
-                    unsafe { (cell.api().fmi2FreeInstance)(c) };
-                    VOID
-                }),
-            )
-        },
-        row(
-            "fmi2SetDebugLogging",
-            "fmi2SetDebugLogging(on, [logCalls])",
-            call(|cell, c| {
-                let categories = [c"logCalls".as_ptr()];
-                unsafe { (cell.api().fmi2SetDebugLogging)(c, fmi2True, 1, categories.as_ptr()) }
-            }),
-        ),
-        row(
-            "fmi2SetupExperiment",
-            "fmi2SetupExperiment(no tolerance, 0, no stop)",
-            call(|cell, c| unsafe { (cell.api().fmi2SetupExperiment)(c, fmi2False, 0.0, 0.0, fmi2False, 0.0) }),
-        ),
-        row(
-            "fmi2EnterInitializationMode",
-            "fmi2EnterInitializationMode",
-            call(|cell, c| unsafe { (cell.api().fmi2EnterInitializationMode)(c) }),
-        )
-        .effect(|_| InitializationMode),
-        row(
-            "fmi2ExitInitializationMode",
-            "fmi2ExitInitializationMode",
-            call(|cell, c| unsafe { (cell.api().fmi2ExitInitializationMode)(c) }),
-        )
-        .effect(|_| StepComplete),
-        row("fmi2Terminate", "fmi2Terminate", call(|cell, c| unsafe { (cell.api().fmi2Terminate)(c) }))
-            .effect(|_| Terminated),
-        row("fmi2Reset", "fmi2Reset", call(|cell, c| unsafe { (cell.api().fmi2Reset)(c) })).effect(|_| Instantiated),
-        row(
-            "fmi2GetReal",
-            format!("fmi2GetReal(output {})", roles.output.name),
-            call(|cell, c| {
-                let (vr, mut value) = ([cell.roles.output.vr], [f64::NAN]);
-                let status = unsafe { (cell.api().fmi2GetReal)(c, vr.as_ptr(), 1, value.as_mut_ptr()) };
-                if status == fmi2OK && !value[0].is_finite() {
-                    cell.problem(format!("output {} = {}", cell.roles.output.name, value[0]));
-                }
-                status
-            }),
-        ),
-        row(
-            "fmi2GetInteger",
-            format!("fmi2GetInteger({})", roles.enumeration.map_or("no variables, n = 0", |v| v.name.as_str())),
-            call(|cell, c| {
-                let (vr, n) = vr_of(cell.roles.enumeration);
-                let mut value = [0];
-                let status = unsafe { (cell.api().fmi2GetInteger)(c, vr.as_ptr(), n, value.as_mut_ptr()) };
-                if let (fmi2OK, Some(v)) = (status, cell.roles.enumeration) {
-                    if value[0] < 1 || value[0] as usize > v.items {
-                        cell.problem(format!("{} = {}, not an item", v.name, value[0]));
-                    }
-                }
-                status
-            }),
-        ),
-        row(
-            "fmi2GetBoolean",
-            "fmi2GetBoolean(n = 0)",
-            call(|cell, c| {
-                let (vr, mut value) = ([0u32], [fmi2False]);
-                unsafe { (cell.api().fmi2GetBoolean)(c, vr.as_ptr(), 0, value.as_mut_ptr()) }
-            }),
-        ),
-        row(
-            "fmi2GetString",
-            "fmi2GetString(n = 0)",
-            call(|cell, c| {
-                let (vr, mut value) = ([0u32], [null()]);
-                unsafe { (cell.api().fmi2GetString)(c, vr.as_ptr(), 0, value.as_mut_ptr()) }
-            }),
-        ),
-        row(
-            "fmi2SetReal",
-            format!("fmi2SetReal(input {} = 0.01)", roles.input.name),
-            call(|cell, c| {
-                let (vr, value) = ([cell.roles.input.vr], [0.01]);
-                unsafe { (cell.api().fmi2SetReal)(c, vr.as_ptr(), 1, value.as_ptr()) }
-            }),
-        )
-        .allowed(|roles, p| standard_may_set(roles.input, p)),
-        // A model without a fixed (tunable) Real parameter gets an empty request, legal wherever
-        // fmi2SetReal is.
-        row(
-            "fmi2SetReal",
-            format!("fmi2SetReal(fixed parameter {} = start)", name_of(roles.fixed)),
-            call(|cell, c| set_start(cell, c, cell.roles.fixed)),
-        )
-        .allowed(|roles, p| roles.fixed.map_or(standard_allows("fmi2SetReal", p), |v| standard_may_set(v, p))),
-        row(
-            "fmi2SetReal",
-            format!("fmi2SetReal(tunable parameter {} = start)", name_of(roles.tunable)),
-            call(|cell, c| set_start(cell, c, cell.roles.tunable)),
-        )
-        .allowed(|roles, p| roles.tunable.map_or(standard_allows("fmi2SetReal", p), |v| standard_may_set(v, p))),
-        row(
-            "fmi2SetInteger",
-            format!(
-                "fmi2SetInteger({})",
-                roles
-                    .enumeration
-                    .map_or("no variables, n = 0".into(), |v| format!("{} {} = start", v.variability, v.name))
-            ),
-            call(|cell, c| {
-                let (vr, n) = vr_of(cell.roles.enumeration);
-                let value = [cell.roles.enumeration.and_then(|v| v.start).unwrap_or(1.0) as i32];
-                unsafe { (cell.api().fmi2SetInteger)(c, vr.as_ptr(), n, value.as_ptr()) }
-            }),
-        )
-        .allowed(|roles, p| roles.enumeration.map_or(standard_allows("fmi2SetInteger", p), |v| standard_may_set(v, p))),
-        row(
-            "fmi2SetBoolean",
-            "fmi2SetBoolean(n = 0)",
-            call(|cell, c| {
-                let (vr, value) = ([0u32], [fmi2False]);
-                unsafe { (cell.api().fmi2SetBoolean)(c, vr.as_ptr(), 0, value.as_ptr()) }
-            }),
-        ),
-        row(
-            "fmi2SetString",
-            "fmi2SetString(n = 0)",
-            call(|cell, c| {
-                let (vr, value) = ([0u32], [c"".as_ptr()]);
-                unsafe { (cell.api().fmi2SetString)(c, vr.as_ptr(), 0, value.as_ptr()) }
-            }),
-        ),
-        row(
-            "fmi2GetFMUstate",
-            "fmi2GetFMUstate(new)",
-            call(|cell, c| {
-                let mut state: fmi2FMUstate = null_mut();
-                let status = unsafe { (cell.api().fmi2GetFMUstate)(c, &mut state) };
-                if status == fmi2OK && (state.is_null() || state == cell.state) {
-                    cell.problem(format!("new state {state:?} (the existing one is {:?})", cell.state));
-                }
-                status
-            }),
-        ),
-        row(
-            "fmi2GetFMUstate",
-            "fmi2GetFMUstate(into the existing state)",
-            call(|cell, c| {
-                let mut state = cell.state;
-                let status = unsafe { (cell.api().fmi2GetFMUstate)(c, &mut state) };
-                if status == fmi2OK && state != cell.state {
-                    cell.problem(format!("the existing state {:?} was not reused ({state:?})", cell.state));
-                }
-                status
-            }),
-        ),
-        row(
-            "fmi2SetFMUstate",
-            "fmi2SetFMUstate(a state taken in this state)",
-            call(|cell, c| unsafe { (cell.api().fmi2SetFMUstate)(c, cell.state) }),
-        ),
-        row(
-            "fmi2FreeFMUstate",
-            "fmi2FreeFMUstate",
-            call(|cell, c| {
-                let mut state = cell.state;
-                let status = unsafe { (cell.api().fmi2FreeFMUstate)(c, &mut state) };
-                if status == fmi2OK && !state.is_null() {
-                    cell.problem("fmi2FreeFMUstate did not set *FMUstate to NULL".into());
-                }
-                status
-            }),
-        ),
-        row(
-            "fmi2SerializedFMUstateSize",
-            "fmi2SerializedFMUstateSize",
-            call(|cell, c| {
-                let mut size = 0;
-                let status = unsafe { (cell.api().fmi2SerializedFMUstateSize)(c, cell.state, &mut size) };
-                if status == fmi2OK && size != cell.blob.len() {
-                    cell.problem(format!("size {size}, the serialized state has {}", cell.blob.len()));
-                }
-                status
-            }),
-        ),
-        row(
-            "fmi2SerializeFMUstate",
-            "fmi2SerializeFMUstate",
-            call(|cell, c| {
-                let mut bytes = vec![0u8; cell.blob.len()];
-                let status = unsafe {
-                    (cell.api().fmi2SerializeFMUstate)(c, cell.state, bytes.as_mut_ptr().cast(), bytes.len())
-                };
-                if status == fmi2OK && bytes != cell.blob {
-                    cell.problem("serializing the same state twice gave different bytes".into());
-                }
-                status
-            }),
-        ),
-        row(
-            "fmi2DeSerializeFMUstate",
-            "fmi2DeSerializeFMUstate(new state)",
-            call(|cell, c| {
-                let mut state: fmi2FMUstate = null_mut();
-                let status = unsafe {
-                    (cell.api().fmi2DeSerializeFMUstate)(c, cell.blob.as_ptr().cast(), cell.blob.len(), &mut state)
-                };
-                if status == fmi2OK && (state.is_null() || state == cell.state) {
-                    cell.problem(format!("deserialized into {state:?}"));
-                }
-                status
-            }),
-        ),
-        row(
-            "fmi2GetDirectionalDerivative",
-            "fmi2GetDirectionalDerivative(output by input)",
-            call(|cell, c| {
-                let (unknown, known, dv, mut out) = ([cell.roles.output.vr], [cell.roles.input.vr], [1.0], [0.0]);
-                unsafe {
-                    (cell.api().fmi2GetDirectionalDerivative)(
-                        c,
-                        unknown.as_ptr(),
-                        1,
-                        known.as_ptr(),
-                        1,
-                        dv.as_ptr(),
-                        out.as_mut_ptr(),
-                    )
-                }
-            }),
-        ),
-        row(
-            "fmi2SetRealInputDerivatives",
-            "fmi2SetRealInputDerivatives(input, order 1)",
-            call(|cell, c| {
-                let (vr, order, value) = ([cell.roles.input.vr], [1], [0.0]);
-                unsafe { (cell.api().fmi2SetRealInputDerivatives)(c, vr.as_ptr(), 1, order.as_ptr(), value.as_ptr()) }
-            }),
-        ),
-        row(
-            "fmi2GetRealOutputDerivatives",
-            "fmi2GetRealOutputDerivatives(output, order 1)",
-            call(|cell, c| {
-                let (vr, order, mut value) = ([cell.roles.output.vr], [1], [0.0]);
-                unsafe {
-                    (cell.api().fmi2GetRealOutputDerivatives)(c, vr.as_ptr(), 1, order.as_ptr(), value.as_mut_ptr())
-                }
-            }),
-        ),
-        row(
-            "fmi2DoStep",
-            "fmi2DoStep(current time, default step)",
-            call(|cell, c| unsafe { (cell.api().fmi2DoStep)(c, cell.time, cell.fmu.step_size, fmi2True) }),
-        )
-        .effect(|_| StepComplete),
-        row("fmi2CancelStep", "fmi2CancelStep", call(|cell, c| unsafe { (cell.api().fmi2CancelStep)(c) })),
-    ];
-    // The status family, each function with each kind: only fmi2LastSuccessfulTime (Real) and
-    // fmi2Terminated (Boolean) have values; every other combination is "not available", i.e.
-    // fmi2Discard (FMI 2.0 §4.2.3: the FMU never answers fmi2Pending, so fmi2DoStepStatus and
-    // fmi2PendingStatus have nothing to report).
-    for (kind, kind_name) in STATUS_KINDS {
-        let family: [(&'static str, Call); 5] = [
-            (
-                "fmi2GetStatus",
-                call(move |cell, c| {
-                    let mut value = fmi2Fatal;
-                    unsafe { (cell.api().fmi2GetStatus)(c, kind, &mut value) }
-                }),
-            ),
-            (
-                "fmi2GetRealStatus",
-                call(move |cell, c| {
-                    let mut value = f64::NAN;
-                    let status = unsafe { (cell.api().fmi2GetRealStatus)(c, kind, &mut value) };
-                    if status == fmi2OK && value.to_bits() != cell.time.to_bits() {
-                        cell.problem(format!("fmi2LastSuccessfulTime {value}, the FMU's time is {}", cell.time));
-                    }
-                    status
-                }),
-            ),
-            (
-                "fmi2GetIntegerStatus",
-                call(move |cell, c| {
-                    let mut value = -1;
-                    unsafe { (cell.api().fmi2GetIntegerStatus)(c, kind, &mut value) }
-                }),
-            ),
-            (
-                "fmi2GetBooleanStatus",
-                call(move |cell, c| {
-                    let mut value = 7;
-                    let status = unsafe { (cell.api().fmi2GetBooleanStatus)(c, kind, &mut value) };
-                    if status == fmi2OK && value != fmi2False {
-                        cell.problem(format!("fmi2Terminated = {value}: the FMU never asks to terminate"));
-                    }
-                    status
-                }),
-            ),
-            (
-                "fmi2GetStringStatus",
-                call(move |cell, c| {
-                    let mut value = null();
-                    unsafe { (cell.api().fmi2GetStringStatus)(c, kind, &mut value) }
-                }),
-            ),
-        ];
-        for (function, f) in family {
-            let has_value = matches!(
-                (function, kind),
-                ("fmi2GetRealStatus", fmi2LastSuccessfulTime) | ("fmi2GetBooleanStatus", fmi2Terminated)
-            );
-            rows.push(row(function, format!("{function}({kind_name})"), f).answer(if has_value {
-                Expect::Ok
-            } else {
-                Expect::Discard
-            }));
-        }
-    }
-    rows
-}
-
-/// The cells of the state axis: every row in every state.
-fn state_axis(fmu: &'static Fmu, roles: &Roles) -> Vec<Case> {
-    let mut cases = Vec::new();
-    for r in rows(roles) {
-        for phase in Phase::CO_SIMULATION {
-            let allowed = standard_allows(r.function, phase) && (r.allowed)(roles, phase);
-            let label = format!("{} in {phase:?}", r.label);
-            let mut c = if !allowed {
-                case(r.function, phase, label, Expect::Error, r.call.clone())
-            } else if !fmu.provides(r.function) {
-                case(r.function, phase, label, Expect::Error, r.call.clone()).words(&["not provided"])
-            } else {
-                case(r.function, phase, label, r.answer, r.call.clone()).after(Some((r.effect)(phase)))
-            };
-            if r.frees {
-                c.after = None;
-            }
-            cases.push(c);
-        }
-    }
-    cases
-}
+const CS: Interface = Interface::CoSimulation;
 
 // ---- 2. the argument axis -------------------------------------------------------------------
 
@@ -852,13 +199,11 @@ fn instantiate_call(
     })
 }
 
-fn argument_axis(fmu: &'static Fmu, roles: &Roles) -> Vec<Case> {
+/// NULL component: each function once, with otherwise valid arguments.
+fn null_component(_fmu: &'static Fmu, roles: &Roles) -> Vec<Case> {
     let mut cases = Vec::new();
-    let r = *roles;
-
-    // NULL component: each function once, with otherwise valid arguments.
     let mut seen = Vec::new();
-    for row in rows(roles) {
+    for row in cells::rows(CS, roles) {
         if seen.contains(&row.function)
             || matches!(row.function, "fmi2GetTypesPlatform" | "fmi2GetVersion" | "fmi2Instantiate")
         {
@@ -873,7 +218,14 @@ fn argument_axis(fmu: &'static Fmu, roles: &Roles) -> Vec<Case> {
         cases.push(c);
     }
 
-    // Value arrays: NULL with n > 0, NULL with n = 0, unknown value references.
+    cases
+}
+
+/// Value arrays: NULL with n > 0, NULL with n = 0, unknown value references (alone and beside a
+/// valid one).
+fn value_arrays(_fmu: &'static Fmu, roles: &Roles) -> Vec<Case> {
+    let mut cases = Vec::new();
+    let r = *roles;
     for (i, (name, _)) in ARRAY_FUNCTIONS.iter().enumerate() {
         let vr = valid_vr(name, roles);
         cases.push(
@@ -944,7 +296,14 @@ fn argument_axis(fmu: &'static Fmu, roles: &Roles) -> Vec<Case> {
         .words(&["unknown value reference"]),
     );
 
-    // The wrong type's accessor.
+    cases
+}
+
+/// The wrong type's accessor: the Integer, Boolean and String ones on Real variables, the Real ones
+/// on an enumeration.
+fn wrong_accessor(_fmu: &'static Fmu, roles: &Roles) -> Vec<Case> {
+    let mut cases = Vec::new();
+    let r = *roles;
     let wrong: Vec<(&'static str, u32, &'static str)> = [
         ("fmi2GetInteger", r.output.vr, "a Real output"),
         ("fmi2SetInteger", r.input.vr, "a Real input"),
@@ -974,7 +333,13 @@ fn argument_axis(fmu: &'static Fmu, roles: &Roles) -> Vec<Case> {
         );
     }
 
-    // Non-finite values; a huge finite one is a value like any other.
+    cases
+}
+
+/// Non-finite values for the input and the parameters; a huge finite one is a value like any other.
+fn non_finite(_fmu: &'static Fmu, roles: &Roles) -> Vec<Case> {
+    let mut cases = Vec::new();
+    let r = *roles;
     let mut settable = vec![(r.input, StepComplete)];
     settable.extend(r.fixed.map(|v| (v, InitializationMode)));
     settable.extend(r.tunable.map(|v| (v, StepComplete)));
@@ -999,6 +364,12 @@ fn argument_axis(fmu: &'static Fmu, roles: &Roles) -> Vec<Case> {
         Expect::Ok,
         set_real_call(r.input, f64::MAX),
     ));
+    cases
+}
+
+/// fmi2SetupExperiment with a bad tolerance, start or stop time.
+fn setup_experiment(_fmu: &'static Fmu, _roles: &Roles) -> Vec<Case> {
+    let mut cases = Vec::new();
     type Experiment = (&'static str, fmi2Boolean, f64, f64, fmi2Boolean, f64, &'static str);
     let experiments: [Experiment; 6] = [
         ("tolerance NaN", fmi2True, f64::NAN, 0.0, fmi2False, 0.0, "tolerance"),
@@ -1022,7 +393,15 @@ fn argument_axis(fmu: &'static Fmu, roles: &Roles) -> Vec<Case> {
             .words(&[word]),
         );
     }
+    cases
+}
 
+/// Causality and variability: a fixed parameter or enumeration after initialization, an output, a
+/// tunable parameter after initialization, a value below min, an enumeration value that is not an
+/// item.
+fn causality_and_variability(fmu: &'static Fmu, roles: &Roles) -> Vec<Case> {
+    let mut cases = Vec::new();
+    let r = *roles;
     // Causality and variability.
     if let Some(v) = r.fixed {
         cases.push(
@@ -1094,7 +473,13 @@ fn argument_axis(fmu: &'static Fmu, roles: &Roles) -> Vec<Case> {
         }
     }
 
-    // fmi2DoStep.
+    cases
+}
+
+/// fmi2DoStep with bad arguments or in a state where it is not allowed, and the restart from a
+/// stored FMU state after an error.
+fn do_step(_fmu: &'static Fmu, _roles: &Roles) -> Vec<Case> {
+    let mut cases = Vec::new();
     let h = |cell: &Cell| cell.fmu.step_size;
     let now = |cell: &Cell| cell.time;
     let steps: [(&str, Phase, Call, Expect, &str); 12] = [
@@ -1145,7 +530,7 @@ fn argument_axis(fmu: &'static Fmu, roles: &Roles) -> Vec<Case> {
             "fmi2SetFMUstate of a state from before the error restarts",
             Expect::Ok,
             call(|cell, c| {
-                let good = Cell::reach(cell.fmu, StepComplete).expect("a stepping instance");
+                let good = Cell::reach(cell.fmu, CS, StepComplete).expect("a stepping instance");
                 let (status, state) = cell.inst.deserialize(&good.blob);
                 cell.inst.ok(status, "fmi2DeSerializeFMUstate");
                 let restored = unsafe { (cell.api().fmi2SetFMUstate)(c, state) };
@@ -1158,7 +543,12 @@ fn argument_axis(fmu: &'static Fmu, roles: &Roles) -> Vec<Case> {
         .after(Some(StepComplete)),
     );
 
-    // Other pointer arguments.
+    cases
+}
+
+/// Other pointer arguments: NULL categories, states, sizes and buffers.
+fn pointers(_fmu: &'static Fmu, _roles: &Roles) -> Vec<Case> {
+    let mut cases = Vec::new();
     let pointer_cases: [(&'static str, &str, Call, Expect); 13] = [
         (
             "fmi2SetDebugLogging",
@@ -1249,6 +639,12 @@ fn argument_axis(fmu: &'static Fmu, roles: &Roles) -> Vec<Case> {
     for (function, what, f, expect) in pointer_cases {
         cases.push(case(function, StepComplete, format!("{function} with {what}"), expect, f));
     }
+    cases
+}
+
+/// The status family: a NULL value pointer, and an unknown status kind.
+fn status(_fmu: &'static Fmu, _roles: &Roles) -> Vec<Case> {
+    let mut cases = Vec::new();
     for (function, kind) in [
         ("fmi2GetStatus", fmi2DoStepStatus),
         ("fmi2GetRealStatus", fmi2LastSuccessfulTime),
@@ -1289,6 +685,12 @@ fn argument_axis(fmu: &'static Fmu, roles: &Roles) -> Vec<Case> {
                 .words(&["99"]),
         );
     }
+    cases
+}
+
+/// The optional capabilities a model does not provide, called with NULL arrays.
+fn not_provided(fmu: &'static Fmu, _roles: &Roles) -> Vec<Case> {
+    let mut cases = Vec::new();
     let not_provided: [(&'static str, Call); 3] = [
         (
             "fmi2GetDirectionalDerivative",
@@ -1314,8 +716,12 @@ fn argument_axis(fmu: &'static Fmu, roles: &Roles) -> Vec<Case> {
         );
         cases.push(case(function, StepComplete, format!("{function} with NULL arrays, n = 1"), Expect::Error, f));
     }
+    cases
+}
 
-    // Log categories.
+/// fmi2SetDebugLogging with an undeclared category, and with every declared one.
+fn log_categories(_fmu: &'static Fmu, _roles: &Roles) -> Vec<Case> {
+    let mut cases = Vec::new();
     cases.push(
         case(
             "fmi2SetDebugLogging",
@@ -1342,8 +748,19 @@ fn argument_axis(fmu: &'static Fmu, roles: &Roles) -> Vec<Case> {
         }),
     ));
 
-    // FMU states that are not this instance's, and blobs that are not states of this model.
+    cases
+}
+
+/// FMU states that are not this instance's: freed, another instance's, another model's.
+fn strangers(_fmu: &'static Fmu, _roles: &Roles) -> Vec<Case> {
+    let mut cases = Vec::new();
     cases.extend(stranger_cases(StepComplete));
+    cases
+}
+
+/// Blobs that are not states of this model.
+fn blobs(_fmu: &'static Fmu, _roles: &Roles) -> Vec<Case> {
+    let mut cases = Vec::new();
     type MakeBlob = fn(&Cell) -> Vec<u8>;
     let blobs: [(&str, MakeBlob, &str); 5] = [
         ("an empty blob", |_| Vec::new(), "magic"),
@@ -1363,7 +780,7 @@ fn argument_axis(fmu: &'static Fmu, roles: &Roles) -> Vec<Case> {
             "another model's blob",
             |cell| {
                 let other = other_model(&cell.fmu.model);
-                Cell::reach(Fmu::load(other), StepComplete).expect("another model").blob
+                Cell::reach(Fmu::load(other), CS, StepComplete).expect("another model").blob
             },
             "another model",
         ),
@@ -1382,7 +799,12 @@ fn argument_axis(fmu: &'static Fmu, roles: &Roles) -> Vec<Case> {
         );
     }
 
-    // fmi2Instantiate: NULL is returned, and the reason logged (when there is a logger).
+    cases
+}
+
+/// fmi2Instantiate: NULL is returned, and the reason logged (when there is a logger).
+fn instantiate(fmu: &'static Fmu, _roles: &Roles) -> Vec<Case> {
+    let mut cases = Vec::new();
     let guid = |cell: &Cell| Some(cell.fmu.guid.clone());
     let instantiations: [(&str, Call, Expect, &str); 8] = [
         (
@@ -1449,25 +871,45 @@ fn argument_axis(fmu: &'static Fmu, roles: &Roles) -> Vec<Case> {
     cases
 }
 
-/// Cells per model: (state axis, argument axis).
-///
-/// The state axis has 52 rows in 5 states: the 34 exported functions, fmi2GetFMUstate twice
-/// (new, reused), fmi2SetReal three times (input, fixed and tunable parameter) and the five
-/// status functions with each of the 4 status kinds.
-///
-/// The argument axis has 151 cells for every model (NULL component 31, value arrays 34, wrong
-/// accessor 6, the input's NaN/±Inf/MAX 4, setupExperiment 6, setting an output 1, doStep 13,
-/// other pointers 13, status value NULL and kind 99 10, not provided 3, log categories 2,
-/// stranger states 15, bad blobs 5, fmi2Instantiate 8), plus per role the model has: a fixed
-/// Real parameter 4 (NaN/±Inf, after initialization), a tunable one 4 (likewise), a parameter
-/// with min = 0 one (below it), an enumeration 6 (via the Real accessors 2, after
-/// initialization 1, not an item 3).
-const EXPECTED_CELLS: [(&str, usize, usize); 4] = [
-    (PLANT, 52 * 5, 151 + 4 + 4 + 1),
-    (CONTROLLER, 52 * 5, 151 + 4 + 1 + 6),
-    (ARM2, 52 * 5, 151 + 4 + 1),
-    (ARM2_CONTROLLER, 52 * 5, 151 + 4 + 1 + 6),
+/// A part of the argument axis, and the number of cells it must have for a model with these
+/// roles and variables.
+type Axis = (&'static str, fn(&'static Fmu, &Roles) -> Vec<Case>, fn(&Fmu, &Roles) -> usize);
+
+/// The argument axis, along the sub-axes of the module's doc. The expected counts come from
+/// the roles the model has: 151 cells for every model, plus for a fixed Real parameter 4
+/// (NaN/±Inf, after initialization), a tunable one 4 (likewise), a parameter with min = 0 one
+/// (below it), an enumeration 6 (via the Real accessors 2, after initialization 1, not an
+/// item 3).
+const ARGUMENT_AXES: [Axis; 14] = [
+    // Every function that takes a component but fmi2FreeInstance's relatives without one.
+    ("NULL component", null_component, |_, _| {
+        Api::NAMES.len() - ["fmi2GetTypesPlatform", "fmi2GetVersion", "fmi2Instantiate"].len()
+    }),
+    // vr NULL, value NULL, n = 0, unknown vr for each; two mixed requests.
+    ("value arrays", value_arrays, |_, _| ARRAY_FUNCTIONS.len() * 4 + 2),
+    ("wrong accessor", wrong_accessor, |_, r| 6 + 2 * count(r.enumeration)),
+    // NaN, ±Inf per settable Real; the input at f64::MAX.
+    ("non-finite", non_finite, |_, r| 3 * (1 + count(r.fixed) + count(r.tunable)) + 1),
+    ("setupExperiment", setup_experiment, |_, _| 6),
+    ("causality and variability", causality_and_variability, |fmu, r| {
+        let min_zero = fmu.variables.iter().any(|v| v.causality == "parameter" && v.min == Some(0.0));
+        1 + count(r.fixed) + count(r.tunable) + usize::from(min_zero) + 4 * count(r.enumeration)
+    }),
+    ("doStep", do_step, |_, _| 13),
+    ("other pointers", pointers, |_, _| 13),
+    // Value NULL and kind 99 for each status function.
+    ("status", status, |_, _| 2 * cells::STATUS_FUNCTIONS),
+    ("not provided", not_provided, |_, _| 3),
+    ("log categories", log_categories, |_, _| 2),
+    // Three kinds of stranger for each of the five state functions that take one.
+    ("stranger states", strangers, |_, _| 3 * 5),
+    ("bad blobs", blobs, |_, _| 5),
+    ("fmi2Instantiate", instantiate, |_, _| 8),
 ];
+
+fn count<T>(role: Option<T>) -> usize {
+    usize::from(role.is_some())
+}
 
 /// Every cell of every model, run once per process: (cell count, failing cells against the
 /// standard, failing cells in the wording), each as "model: cell: problems".
@@ -1475,24 +917,24 @@ fn matrix() -> &'static (usize, Vec<String>, Vec<String>) {
     static RESULT: std::sync::OnceLock<(usize, Vec<String>, Vec<String>)> = std::sync::OnceLock::new();
     RESULT.get_or_init(|| {
         let (mut total, mut semantics, mut naming) = (0, Vec::new(), Vec::new());
-        for (model, state_cells, argument_cells) in EXPECTED_CELLS {
+        for model in models() {
             let fmu = Fmu::load(model);
             let roles = fmu.roles();
-            let state = state_axis(fmu, &roles);
-            let arguments = argument_axis(fmu, &roles);
-            for name in Api::NAMES {
-                assert!(state.iter().any(|c| c.function == *name), "{model}: {name} has no row");
+            let state = cells::state_axis(fmu, CS, &roles);
+            cells::assert_every_function_has_a_row(model, Api::NAMES, &state);
+            let expected_state = cells::expected_rows(CS) * Phase::CO_SIMULATION.len();
+            assert_eq!(state.len(), expected_state, "{model}: state cells");
+            let mut arguments = Vec::new();
+            for (axis, make, expected) in ARGUMENT_AXES {
+                let cases = make(fmu, &roles);
+                assert_eq!(cases.len(), expected(fmu, &roles), "{model}: cells of the argument axis {axis}");
+                arguments.extend(cases);
             }
             eprintln!("{model}: {} state cells + {} argument cells", state.len(), arguments.len());
-            assert_eq!((state.len(), arguments.len()), (state_cells, argument_cells), "{model}: cell count");
-            for c in state.iter().chain(&arguments) {
-                let verdict = run(fmu, c);
-                // One line per failing cell, with all its problems.
-                for (problems, into) in [(verdict.semantics, &mut semantics), (verdict.naming, &mut naming)] {
-                    if !problems.is_empty() {
-                        into.push(format!("{model}: {}: {}", c.label, problems.join("; ")));
-                    }
-                }
+            for cases in [&state, &arguments] {
+                let (s, n) = cells::run_all(fmu, CS, cases);
+                semantics.extend(s);
+                naming.extend(n);
             }
             total += state.len() + arguments.len();
         }
@@ -1504,7 +946,7 @@ fn matrix() -> &'static (usize, Vec<String>, Vec<String>) {
 fn every_function_in_every_state_and_every_argument_misuse() {
     let (total, failures, _) = matrix();
     eprintln!("misuse matrix: {total} cells, {} failing", failures.len());
-    assert_eq!(*total, EXPECTED_CELLS.iter().map(|(_, s, a)| s + a).sum::<usize>());
+    assert!(*total > 0, "no cells");
     assert!(failures.is_empty(), "{} of {total} cells failed:\n{}", failures.len(), failures.join("\n"));
 }
 
