@@ -191,8 +191,19 @@ fn blob_snap(bytes: &[u8], tainted: bool) -> Option<Snap> {
 /// The status kinds the standard defines.
 const KINDS: [fmi2StatusKind; 4] = [fmi2DoStepStatus, fmi2PendingStatus, fmi2LastSuccessfulTime, fmi2Terminated];
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
-enum Op {
+/// Declares `Op`, the kinds of call, and `ALL_OPS`, every one of them, from one list.
+macro_rules! ops {
+    ($($op:ident,)+) => {
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+        enum Op {
+            $($op,)+
+        }
+
+        const ALL_OPS: &[Op] = &[$(Op::$op,)+];
+    };
+}
+
+ops! {
     Instantiate,
     FreeInstance,
     SetDebugLogging,
@@ -222,35 +233,6 @@ enum Op {
 }
 
 use Op::*;
-
-const ALL_OPS: [Op; 26] = [
-    Instantiate,
-    FreeInstance,
-    SetDebugLogging,
-    SetupExperiment,
-    EnterInitializationMode,
-    ExitInitializationMode,
-    Terminate,
-    Reset,
-    GetReal,
-    GetInteger,
-    GetBooleanOrString,
-    SetReal,
-    SetInteger,
-    SetBooleanOrString,
-    DoStep,
-    CancelStep,
-    NotProvided,
-    Status,
-    GetFmuState,
-    SetFmuState,
-    FreeFmuState,
-    Serialize,
-    Deserialize,
-    Probe,
-    NoComponent,
-    NoInstance,
-];
 
 /// What a life cycle usually does next in each state (the rest of the time any op is chosen).
 fn likely(phase: Phase) -> &'static [(Op, usize)] {
@@ -490,11 +472,8 @@ impl Fuzzer {
             // state machine); otherwise any operation with any arguments.
             let i = self.rng.below(self.slots.len());
             let random = self.rng.percent(20);
-            let op = if random {
-                *self.rng.pick(&ALL_OPS)
-            } else {
-                weighted(&mut self.rng, likely(self.slots[i].now.phase))
-            };
+            let op =
+                if random { *self.rng.pick(ALL_OPS) } else { weighted(&mut self.rng, likely(self.slots[i].now.phase)) };
             self.careful = !random && self.rng.percent(85);
             if op == Instantiate {
                 self.instantiate()
@@ -654,562 +633,624 @@ impl Fuzzer {
         fmu.variables.iter().find(|v| v.vr == vr && if real { v.is_real() } else { v.is_integer() })
     }
 
+    /// Makes the call `op` on slot `i`'s instance (one method per kind of call).
     fn on(&mut self, i: usize, op: Op) {
+        match op {
+            Instantiate => unreachable!(),
+            FreeInstance => self.free_instance(i, true),
+            SetDebugLogging => self.op_set_debug_logging(i),
+            SetupExperiment => self.op_setup_experiment(i),
+            EnterInitializationMode => self.op_enter_initialization_mode(i),
+            ExitInitializationMode => self.op_exit_initialization_mode(i),
+            Terminate => self.op_terminate(i),
+            Reset => self.op_reset(i),
+            GetReal | GetInteger => self.op_get_real_or_integer(i, op),
+            GetBooleanOrString | SetBooleanOrString => self.op_boolean_or_string(i, op),
+            SetReal => self.op_set_real(i),
+            SetInteger => self.op_set_integer(i),
+            DoStep => self.op_do_step(i),
+            CancelStep => self.op_cancel_step(i),
+            NotProvided => self.op_not_provided(i),
+            Status => self.op_status(i),
+            GetFmuState => self.op_get_fmu_state(i),
+            SetFmuState => self.op_set_fmu_state(i),
+            FreeFmuState => self.op_free_fmu_state(i),
+            Serialize => self.op_serialize(i),
+            Deserialize => self.deserialize(i),
+            Probe => self.op_probe(i),
+            NoComponent => self.op_no_component(i),
+            NoInstance => self.op_no_instance(i),
+        }
+    }
+
+    fn op_set_debug_logging(&mut self, i: usize) {
+        let fmu = self.slots[i].fmu;
+        let api = &fmu.api;
+        let c = self.slots[i].c;
+        let mut names: Vec<CString> = Vec::new();
+        let mut valid = true;
+        for _ in 0..self.rng.below(4) {
+            if self.rng.percent(10) {
+                names.push(CString::new("logEverything").unwrap());
+                valid = false;
+            } else {
+                names.push(CString::new(self.rng.pick(&fmu.log_categories).as_str()).unwrap());
+            }
+        }
+        let mut pointers: Vec<fmi2String> = names.iter().map(|n| n.as_ptr()).collect();
+        if self.rng.percent(3) {
+            pointers.push(null());
+            valid = false;
+        }
+        let on = if self.rng.percent(50) { fmi2True } else { fmi2False };
+        let (ptr, n) =
+            if pointers.is_empty() && self.rng.percent(50) { (null(), 0) } else { (pointers.as_ptr(), pointers.len()) };
+        let what = || format!("fmi2SetDebugLogging({on}, {names:?}, NULL entry: {})", pointers.len() > names.len());
+        self.call(Some(i), "fmi2SetDebugLogging", &what, &[if valid { fmi2OK } else { fmi2Error }], || unsafe {
+            (api.fmi2SetDebugLogging)(c, on, n, ptr)
+        });
+    }
+
+    fn op_setup_experiment(&mut self, i: usize) {
+        let fmu = self.slots[i].fmu;
+        let api = &fmu.api;
+        let c = self.slots[i].c;
+        let careful = self.careful;
+        let tol_defined = self.rng.percent(50);
+        let tol =
+            if careful || self.rng.percent(80) { 10f64.powf(self.rng.uniform(-12.0, -2.0)) } else { self.rng.real() };
+        let start = match self.rng.below(10) {
+            0..=5 => 0.0,
+            6..=7 => self.rng.uniform(-100.0, 100.0),
+            _ if careful => self.rng.uniform(0.0, 1e3),
+            _ => self.rng.real(),
+        };
+        let stop_defined = self.rng.percent(30);
+        let stop = if careful || self.rng.percent(80) { start + self.rng.uniform(0.0, 10.0) } else { self.rng.real() };
+        let valid = (!tol_defined || (tol.is_finite() && tol > 0.0 && tol < 1.0))
+            && start.is_finite()
+            && (!stop_defined || stop >= start); // +inf stopTime means "no end"
+        let what =
+            || format!("fmi2SetupExperiment(tol {tol_defined}/{tol}, start {start}, stop {stop_defined}/{stop})");
+        let flag = |b| if b { fmi2True } else { fmi2False };
+        let status =
+            self.call(Some(i), "fmi2SetupExperiment", &what, &[if valid { fmi2OK } else { fmi2Error }], || unsafe {
+                (api.fmi2SetupExperiment)(c, flag(tol_defined), tol, start, flag(stop_defined), stop)
+            });
+        if status == fmi2OK {
+            let now = &mut self.slots[i].now;
+            (now.start, now.time) = (start, start);
+            now.tainted |= start.abs() > SANE_TIME;
+        }
+    }
+
+    fn op_enter_initialization_mode(&mut self, i: usize) {
+        let fmu = self.slots[i].fmu;
+        let api = &fmu.api;
+        let c = self.slots[i].c;
+        if self.call(
+            Some(i),
+            "fmi2EnterInitializationMode",
+            &|| "fmi2EnterInitializationMode".into(),
+            &[fmi2OK],
+            || unsafe { (api.fmi2EnterInitializationMode)(c) },
+        ) == fmi2OK
+        {
+            let now = &mut self.slots[i].now;
+            (now.phase, now.time) = (InitializationMode, now.start);
+        }
+    }
+
+    fn op_exit_initialization_mode(&mut self, i: usize) {
+        let fmu = self.slots[i].fmu;
+        let api = &fmu.api;
+        let c = self.slots[i].c;
+        // Fails if the parameters set do not make a valid model.
+        if self.call(
+            Some(i),
+            "fmi2ExitInitializationMode",
+            &|| "fmi2ExitInitializationMode".into(),
+            &[fmi2OK, fmi2Error],
+            || unsafe { (api.fmi2ExitInitializationMode)(c) },
+        ) == fmi2OK
+        {
+            self.slots[i].now.phase = StepComplete;
+        }
+    }
+
+    fn op_terminate(&mut self, i: usize) {
+        let fmu = self.slots[i].fmu;
+        let api = &fmu.api;
+        let c = self.slots[i].c;
+        if self
+            .call(Some(i), "fmi2Terminate", &|| "fmi2Terminate".into(), &[fmi2OK], || unsafe { (api.fmi2Terminate)(c) })
+            == fmi2OK
+        {
+            self.slots[i].now.phase = Terminated;
+        }
+    }
+
+    fn op_reset(&mut self, i: usize) {
+        let fmu = self.slots[i].fmu;
+        let api = &fmu.api;
+        let c = self.slots[i].c;
+        if self.call(Some(i), "fmi2Reset", &|| "fmi2Reset".into(), &[fmi2OK], || unsafe { (api.fmi2Reset)(c) })
+            == fmi2OK
+        {
+            self.slots[i].now = Snap { phase: Instantiated, time: 0.0, start: 0.0, tainted: false };
+        }
+    }
+
+    fn op_get_real_or_integer(&mut self, i: usize, op: Op) {
+        let fmu = self.slots[i].fmu;
+        let api = &fmu.api;
+        let c = self.slots[i].c;
+        let real = op == GetReal;
+        let mut vrs = self.vrs(fmu, real);
+        if self.careful {
+            vrs.retain(|&vr| Self::variable(fmu, vr, real).is_some());
+        }
+        let null_vr = !self.careful && !vrs.is_empty() && self.rng.percent(2);
+        let null_value = !self.careful && !vrs.is_empty() && self.rng.percent(2);
+        let known = vrs.iter().all(|&vr| Self::variable(fmu, vr, real).is_some());
+        // Insane inputs or parameters can make an output non-finite: the FMU then refuses
+        // the read (fmi2Error) rather than hand out inf or NaN.
+        let tainted = self.slots[i].now.tainted && !vrs.is_empty();
+        let expect: &[fmi2Status] = if null_vr || null_value || !known {
+            &[fmi2Error]
+        } else if tainted {
+            &[fmi2OK, fmi2Error]
+        } else {
+            &[fmi2OK]
+        };
+        let (mut reals, mut ints) = (vec![f64::NAN; vrs.len()], vec![-7; vrs.len()]);
+        let vr_ptr = if null_vr { null() } else { vrs.as_ptr() };
+        let what = || {
+            format!(
+                "fmi2Get{}({vrs:?}, NULL vr {null_vr}, NULL value {null_value})",
+                if real { "Real" } else { "Integer" }
+            )
+        };
+        let status = if real {
+            let v = if null_value { null_mut() } else { reals.as_mut_ptr() };
+            self.call(Some(i), "fmi2GetReal", &what, expect, || unsafe { (api.fmi2GetReal)(c, vr_ptr, vrs.len(), v) })
+        } else {
+            let v = if null_value { null_mut() } else { ints.as_mut_ptr() };
+            self.call(Some(i), "fmi2GetInteger", &what, expect, || unsafe {
+                (api.fmi2GetInteger)(c, vr_ptr, vrs.len(), v)
+            })
+        };
+        let now = self.slots[i].now;
+        if status == fmi2OK && real && now.phase != Error && !now.tainted && !vrs.is_empty() {
+            self.checked("values finite");
+            if reals.iter().any(|x| !x.is_finite()) {
+                self.violation(Some(i), format!("{}: values {reals:?} in {:?}", what(), now.phase));
+            }
+        }
+        if status == fmi2OK && !real {
+            for (&vr, &x) in vrs.iter().zip(&ints) {
+                let items = Self::variable(fmu, vr, false).map_or(0, |v| v.items) as i32;
+                if items > 0 && !(1..=items).contains(&x) {
+                    self.violation(Some(i), format!("{}: {x} is not an item", what()));
+                }
+            }
+        }
+    }
+
+    fn op_boolean_or_string(&mut self, i: usize, op: Op) {
+        let fmu = self.slots[i].fmu;
+        let api = &fmu.api;
+        let c = self.slots[i].c;
+        // Our models have no Boolean or String variables: only an empty request works.
+        let n = *self.rng.pick(&[0, 0, 1, 2]);
+        let vrs: Vec<u32> = (0..n).map(|_| self.rng.below(40) as u32).collect();
+        let expect = if n == 0 { fmi2OK } else { fmi2Error };
+        let (mut booleans, mut strings) = ([fmi2False; 2], [null(); 2]);
+        let which = self.rng.percent(50);
+        let function = match (op == GetBooleanOrString, which) {
+            (true, true) => "fmi2GetBoolean",
+            (true, false) => "fmi2GetString",
+            (false, true) => "fmi2SetBoolean",
+            (false, false) => "fmi2SetString",
+        };
+        let what = || format!("{function}({vrs:?})");
+        self.call(Some(i), function, &what, &[expect], || unsafe {
+            match function {
+                "fmi2GetBoolean" => (api.fmi2GetBoolean)(c, vrs.as_ptr(), n, booleans.as_mut_ptr()),
+                "fmi2GetString" => (api.fmi2GetString)(c, vrs.as_ptr(), n, strings.as_mut_ptr()),
+                "fmi2SetBoolean" => (api.fmi2SetBoolean)(c, vrs.as_ptr(), n, booleans.as_ptr()),
+                _ => (api.fmi2SetString)(c, vrs.as_ptr(), n, strings.as_ptr()),
+            }
+        });
+    }
+
+    fn op_set_real(&mut self, i: usize) {
         let fmu = self.slots[i].fmu;
         let api = &fmu.api;
         let c = self.slots[i].c;
         let phase = self.slots[i].now.phase;
-        match op {
-            Instantiate => unreachable!(),
-            FreeInstance => self.free_instance(i, true),
-            SetDebugLogging => {
-                let mut names: Vec<CString> = Vec::new();
-                let mut valid = true;
-                for _ in 0..self.rng.below(4) {
-                    if self.rng.percent(10) {
-                        names.push(CString::new("logEverything").unwrap());
-                        valid = false;
+        let candidates: Vec<&'static ScalarVariable> = {
+            let inputs: Vec<_> = fmu.variables.iter().filter(|v| v.causality == "input" && v.is_real()).collect();
+            let parameters: Vec<_> =
+                fmu.variables.iter().filter(|v| v.causality == "parameter" && v.is_real()).collect();
+            let careful = self.careful;
+            (0..*self.rng.pick(&[1, 1, 1, 2, 3]))
+                .map(|_| {
+                    if careful || self.rng.percent(65) || parameters.is_empty() {
+                        *self.rng.pick(&inputs)
                     } else {
-                        names.push(CString::new(self.rng.pick(&fmu.log_categories).as_str()).unwrap());
+                        *self.rng.pick(&parameters)
                     }
+                })
+                .collect()
+        };
+        let mut vrs: Vec<u32> = candidates.iter().map(|v| v.vr).collect();
+        if !self.careful && self.rng.percent(8) {
+            vrs.extend(self.vrs(fmu, true)); // anything: outputs, unknown, integer vrs
+        }
+        let values: Vec<f64> = vrs
+            .iter()
+            .map(|&vr| {
+                let start = Self::variable(fmu, vr, true).and_then(|v| v.start).unwrap_or(0.0);
+                match self.rng.below(10) {
+                    _ if self.careful => self.rng.uniform(-0.5, 0.5),
+                    0..=3 => self.rng.real(),
+                    4..=5 => start * self.rng.uniform(0.5, 1.5),
+                    _ => self.rng.uniform(-1.0, 1.0),
                 }
-                let mut pointers: Vec<fmi2String> = names.iter().map(|n| n.as_ptr()).collect();
-                if self.rng.percent(3) {
-                    pointers.push(null());
-                    valid = false;
+            })
+            .collect();
+        let null_array = !self.careful && self.rng.percent(2);
+        let rows: Vec<Option<&ScalarVariable>> = vrs.iter().map(|&vr| Self::variable(fmu, vr, true)).collect();
+        let certain_error = null_array
+            || rows.iter().zip(&values).any(|(v, &x)| match v {
+                None => true,
+                Some(v) => {
+                    !x.is_finite()
+                        || !matches!(v.causality.as_str(), "input" | "parameter")
+                        || (phase == StepComplete && v.causality == "parameter" && v.variability == "fixed")
+                        || v.min.is_some_and(|m| x < m)
+                        || v.max.is_some_and(|m| x > m)
                 }
-                let on = if self.rng.percent(50) { fmi2True } else { fmi2False };
-                let (ptr, n) = if pointers.is_empty() && self.rng.percent(50) {
-                    (null(), 0)
+            });
+        let certain_ok = !certain_error && rows.iter().all(|v| v.is_some_and(|v| v.causality == "input"));
+        let expect: &[fmi2Status] = if certain_error {
+            &[fmi2Error]
+        } else if certain_ok {
+            &[fmi2OK]
+        } else {
+            &[fmi2OK, fmi2Error]
+        };
+        let what = || format!("fmi2SetReal({vrs:?} = {values:?}, NULL: {null_array})");
+        let v = if null_array { null() } else { values.as_ptr() };
+        if self
+            .call(Some(i), "fmi2SetReal", &what, expect, || unsafe { (api.fmi2SetReal)(c, vrs.as_ptr(), vrs.len(), v) })
+            == fmi2OK
+        {
+            self.slots[i].now.tainted |= !values.iter().all(|&x| sane(x));
+        }
+    }
+
+    fn op_set_integer(&mut self, i: usize) {
+        let fmu = self.slots[i].fmu;
+        let api = &fmu.api;
+        let c = self.slots[i].c;
+        let phase = self.slots[i].now.phase;
+        let vrs = self.vrs(fmu, false);
+        let values: Vec<i32> = vrs
+            .iter()
+            .map(|&vr| {
+                let items = Self::variable(fmu, vr, false).map_or(1, |v| v.items.max(1)) as i32;
+                if self.careful || self.rng.percent(75) {
+                    1 + self.rng.below(items as usize) as i32
                 } else {
-                    (pointers.as_ptr(), pointers.len())
-                };
-                let what =
-                    || format!("fmi2SetDebugLogging({on}, {names:?}, NULL entry: {})", pointers.len() > names.len());
-                self.call(
+                    *self.rng.pick(&[0, -1, items + 1, i32::MIN, i32::MAX])
+                }
+            })
+            .collect();
+        let ok = vrs.iter().zip(&values).all(|(&vr, &x)| {
+            Self::variable(fmu, vr, false)
+                .is_some_and(|v| x >= 1 && x as usize <= v.items && standard_may_set(v, phase))
+        });
+        let what = || format!("fmi2SetInteger({vrs:?} = {values:?})");
+        self.call(Some(i), "fmi2SetInteger", &what, &[if ok { fmi2OK } else { fmi2Error }], || unsafe {
+            (api.fmi2SetInteger)(c, vrs.as_ptr(), vrs.len(), values.as_ptr())
+        });
+    }
+
+    fn op_do_step(&mut self, i: usize) {
+        let fmu = self.slots[i].fmu;
+        let api = &fmu.api;
+        let c = self.slots[i].c;
+        let now = self.slots[i].now;
+        let t = match self.rng.below(100) {
+            _ if self.careful => now.time,
+            0..=84 => now.time,
+            85..=89 => now.time + now.time.abs().max(1.0) * 1e-12,
+            90..=94 => now.time + self.rng.uniform(-1.0, 1.0),
+            _ => self.rng.real(),
+        };
+        let h = if self.careful {
+            fmu.step_size * self.rng.uniform(0.5, 2.0)
+        } else {
+            self.rng.step(fmu.step_size, self.huge_steps > 0)
+        };
+        if h > 1e3 && h.is_finite() {
+            self.huge_steps = self.huge_steps.saturating_sub(1);
+        }
+        let certain_error = !(h.is_finite() && h > 0.0 && point_matches(t, now.time));
+        let what = || format!("fmi2DoStep(t = {t:e}, h = {h:e}) at time {:e}", now.time);
+        let expect: &[fmi2Status] = if certain_error { &[fmi2Error] } else { &[fmi2OK, fmi2Error] };
+        if self.call(Some(i), "fmi2DoStep", &what, expect, || unsafe { (api.fmi2DoStep)(c, t, h, fmi2True) }) == fmi2OK
+        {
+            let now = &mut self.slots[i].now;
+            now.time = t + h;
+            now.tainted |= now.time.abs() > SANE_TIME;
+        }
+    }
+
+    fn op_cancel_step(&mut self, i: usize) {
+        let fmu = self.slots[i].fmu;
+        let api = &fmu.api;
+        let c = self.slots[i].c;
+        self.call(Some(i), "fmi2CancelStep", &|| "fmi2CancelStep".into(), &[fmi2Error], || unsafe {
+            (api.fmi2CancelStep)(c)
+        });
+    }
+
+    fn op_not_provided(&mut self, i: usize) {
+        let fmu = self.slots[i].fmu;
+        let api = &fmu.api;
+        let c = self.slots[i].c;
+        let (mut unknown, known, dv, order) = ([self.rng.below(30) as u32], [self.rng.below(30) as u32], [1.0], [1]);
+        // A plant provides directional derivatives: ask it for an unknown no variable is.
+        if fmu.provides("fmi2GetDirectionalDerivative") {
+            unknown[0] += 1000;
+        }
+        let mut out = [0.0];
+        let k = self.rng.below(3);
+        let function =
+            ["fmi2GetDirectionalDerivative", "fmi2SetRealInputDerivatives", "fmi2GetRealOutputDerivatives"][k];
+        self.call(Some(i), function, &|| function.to_string(), &[fmi2Error], || unsafe {
+            match k {
+                0 => (api.fmi2GetDirectionalDerivative)(
+                    c,
+                    unknown.as_ptr(),
+                    1,
+                    known.as_ptr(),
+                    1,
+                    dv.as_ptr(),
+                    out.as_mut_ptr(),
+                ),
+                1 => (api.fmi2SetRealInputDerivatives)(c, known.as_ptr(), 1, order.as_ptr(), dv.as_ptr()),
+                _ => (api.fmi2GetRealOutputDerivatives)(c, unknown.as_ptr(), 1, order.as_ptr(), out.as_mut_ptr()),
+            }
+        });
+    }
+
+    fn op_status(&mut self, i: usize) {
+        let fmu = self.slots[i].fmu;
+        let api = &fmu.api;
+        let c = self.slots[i].c;
+        let kind = if self.rng.percent(95) { *self.rng.pick(&KINDS) } else { self.rng.next() as u32 | 4 };
+        let k = self.rng.below(5);
+        let function = [
+            "fmi2GetStatus",
+            "fmi2GetRealStatus",
+            "fmi2GetIntegerStatus",
+            "fmi2GetBooleanStatus",
+            "fmi2GetStringStatus",
+        ][k];
+        let has_value = matches!((k, kind), (1, fmi2LastSuccessfulTime) | (3, fmi2Terminated));
+        let expect = if kind > fmi2Terminated {
+            fmi2Error
+        } else if has_value {
+            fmi2OK
+        } else {
+            fmi2Discard
+        };
+        let (mut status_value, mut real, mut int, mut boolean, mut string) = (fmi2Fatal, f64::NAN, -1, 7, null());
+        let what = || format!("{function}(kind {kind})");
+        let status = self.call(Some(i), function, &what, &[expect], || unsafe {
+            match k {
+                0 => (api.fmi2GetStatus)(c, kind, &mut status_value),
+                1 => (api.fmi2GetRealStatus)(c, kind, &mut real),
+                2 => (api.fmi2GetIntegerStatus)(c, kind, &mut int),
+                3 => (api.fmi2GetBooleanStatus)(c, kind, &mut boolean),
+                _ => (api.fmi2GetStringStatus)(c, kind, &mut string),
+            }
+        });
+        let time = self.slots[i].now.time;
+        if status == fmi2OK && k == 1 {
+            self.checked("fmi2LastSuccessfulTime = shadow time");
+        }
+        if status == fmi2OK && k == 1 && real.to_bits() != time.to_bits() {
+            self.violation(Some(i), format!("fmi2LastSuccessfulTime = {real:e}, the shadow's time is {time:e}"));
+        }
+        if status == fmi2OK && k == 3 && boolean != fmi2False {
+            self.violation(Some(i), format!("fmi2Terminated = {boolean}"));
+        }
+    }
+
+    fn op_get_fmu_state(&mut self, i: usize) {
+        let fmu = self.slots[i].fmu;
+        let api = &fmu.api;
+        let c = self.slots[i].c;
+        let existing =
+            if self.slots[i].states.len() >= MAX_STATES || self.rng.percent(35) { self.pool_state(i) } else { 0 };
+        let own = self.slots[i].states.contains_key(&existing);
+        let null_pointer = self.rng.percent(2);
+        let expect = if null_pointer || (existing != 0 && !own) { fmi2Error } else { fmi2OK };
+        let mut state = existing as fmi2FMUstate;
+        let what = || format!("fmi2GetFMUstate(*FMUstate = {existing:#x}, own: {own}, NULL: {null_pointer})");
+        let p = if null_pointer { null_mut() } else { &mut state as *mut fmi2FMUstate };
+        let snap = self.slots[i].now;
+        if self.call(Some(i), "fmi2GetFMUstate", &what, &[expect], || unsafe { (api.fmi2GetFMUstate)(c, p) }) == fmi2OK
+        {
+            let got = state as usize;
+            if (own && got != existing) || (!own && (got == 0 || self.any_live(got))) {
+                self.violation(Some(i), format!("{}: returned {got:#x}", what()));
+            }
+            self.slots[i].states.insert(got, snap);
+        }
+        if self.slots[i].states.len() > MAX_STATES {
+            let first = *self.slots[i].states.keys().next().unwrap();
+            self.free_state(i, first);
+        }
+    }
+
+    fn op_set_fmu_state(&mut self, i: usize) {
+        let fmu = self.slots[i].fmu;
+        let api = &fmu.api;
+        let c = self.slots[i].c;
+        let own = self.slots[i].states.keys().copied().collect::<Vec<_>>();
+        let state = if self.careful && !own.is_empty() { *self.rng.pick(&own) } else { self.pool_state(i) };
+        let snap = self.slots[i].states.get(&state).copied();
+        let what = || format!("fmi2SetFMUstate({state:#x}, own: {})", snap.is_some());
+        if self.call(Some(i), "fmi2SetFMUstate", &what, &[if snap.is_some() { fmi2OK } else { fmi2Error }], || unsafe {
+            (api.fmi2SetFMUstate)(c, state as fmi2FMUstate)
+        }) == fmi2OK
+        {
+            if let Some(snap) = snap {
+                self.slots[i].now = snap;
+            }
+        }
+    }
+
+    fn op_free_fmu_state(&mut self, i: usize) {
+        let state = self.pool_state(i);
+        self.free_state(i, state);
+    }
+
+    fn op_serialize(&mut self, i: usize) {
+        let fmu = self.slots[i].fmu;
+        let api = &fmu.api;
+        let c = self.slots[i].c;
+        let state = self.pool_state(i);
+        let snap = self.slots[i].states.get(&state).copied();
+        let expect = if snap.is_some() { fmi2OK } else { fmi2Error };
+        let mut size = usize::MAX;
+        let what = || format!("fmi2SerializedFMUstateSize({state:#x}, own: {})", snap.is_some());
+        if self.call(Some(i), "fmi2SerializedFMUstateSize", &what, &[expect], || unsafe {
+            (api.fmi2SerializedFMUstateSize)(c, state as fmi2FMUstate, &mut size)
+        }) != fmi2OK
+        {
+            return;
+        }
+        let room = match self.rng.below(10) {
+            0 => size.saturating_sub(1 + self.rng.below(size)),
+            1 => size + self.rng.below(64),
+            _ => size,
+        };
+        let mut bytes = vec![0u8; room];
+        let phase = self.slots[i].now.phase;
+        let what = || format!("fmi2SerializeFMUstate({state:#x}, room {room} for {size})");
+        let expect = if room >= size { fmi2OK } else { fmi2Error };
+        if self.call(Some(i), "fmi2SerializeFMUstate", &what, &[expect], || unsafe {
+            (api.fmi2SerializeFMUstate)(c, state as fmi2FMUstate, bytes.as_mut_ptr().cast(), room)
+        }) == fmi2OK
+        {
+            bytes.truncate(size);
+            let snap = snap.expect("own state");
+            match blob_snap(&bytes, snap.tainted) {
+                Some(read) if read.phase == snap.phase && read.time.to_bits() == snap.time.to_bits() => {
+                    self.blobs.push(Blob { model: fmu.model.as_str(), bytes, snap });
+                    self.trim();
+                }
+                read => self.violation(
                     Some(i),
-                    "fmi2SetDebugLogging",
-                    &what,
-                    &[if valid { fmi2OK } else { fmi2Error }],
-                    || unsafe { (api.fmi2SetDebugLogging)(c, on, n, ptr) },
-                );
+                    format!("{}: the blob holds {read:?}, the shadow {snap:?} (instance in {phase:?})", what()),
+                ),
             }
-            SetupExperiment => {
-                let careful = self.careful;
-                let tol_defined = self.rng.percent(50);
-                let tol = if careful || self.rng.percent(80) {
-                    10f64.powf(self.rng.uniform(-12.0, -2.0))
-                } else {
-                    self.rng.real()
-                };
-                let start = match self.rng.below(10) {
-                    0..=5 => 0.0,
-                    6..=7 => self.rng.uniform(-100.0, 100.0),
-                    _ if careful => self.rng.uniform(0.0, 1e3),
-                    _ => self.rng.real(),
-                };
-                let stop_defined = self.rng.percent(30);
-                let stop =
-                    if careful || self.rng.percent(80) { start + self.rng.uniform(0.0, 10.0) } else { self.rng.real() };
-                let valid = (!tol_defined || (tol.is_finite() && tol > 0.0 && tol < 1.0))
-                    && start.is_finite()
-                    && (!stop_defined || stop >= start); // +inf stopTime means "no end"
-                let what = || {
-                    format!("fmi2SetupExperiment(tol {tol_defined}/{tol}, start {start}, stop {stop_defined}/{stop})")
-                };
-                let flag = |b| if b { fmi2True } else { fmi2False };
-                let status = self.call(
-                    Some(i),
-                    "fmi2SetupExperiment",
-                    &what,
-                    &[if valid { fmi2OK } else { fmi2Error }],
-                    || unsafe { (api.fmi2SetupExperiment)(c, flag(tol_defined), tol, start, flag(stop_defined), stop) },
-                );
-                if status == fmi2OK {
-                    let now = &mut self.slots[i].now;
-                    (now.start, now.time) = (start, start);
-                    now.tainted |= start.abs() > SANE_TIME;
-                }
+        }
+    }
+
+    fn op_probe(&mut self, i: usize) {
+        let fmu = self.slots[i].fmu;
+        let api = &fmu.api;
+        let c = self.slots[i].c;
+        // fmi2GetFMUstate + fmi2SerializeFMUstate + fmi2FreeFMUstate, allowed in every
+        // state: the state machine state and the time, as the FMU has them.
+        let slot = &self.slots[i];
+        let records = slot.log.len();
+        let mut state: fmi2FMUstate = null_mut();
+        let got = unsafe { (api.fmi2GetFMUstate)(c, &mut state) };
+        let blob = if got == fmi2OK { slot.fmu_blob(state) } else { None };
+        let freed = if got == fmi2OK { unsafe { (api.fmi2FreeFMUstate)(c, &mut state) } } else { fmi2Error };
+        slot.log.truncate(records);
+        let now = slot.now;
+        self.calls += 4;
+        self.checked("state and time = shadow (probe)");
+        match blob.as_deref().and_then(|b| blob_snap(b, false)) {
+            // An instance whose insane values made an output non-finite is in error, and
+            // its state cannot be serialized (the framework refuses such a blob, with the
+            // reason): nothing to compare.
+            None if got == fmi2OK && freed == fmi2OK && now.tainted && now.phase == Error => {}
+            Some(read)
+                if got == fmi2OK
+                    && freed == fmi2OK
+                    && read.phase == now.phase
+                    && read.time.to_bits() == now.time.to_bits() => {}
+            read => self.violation(
+                Some(i),
+                format!("probe: the FMU is in {read:?} (statuses {got}, {freed}), the shadow says {now:?}"),
+            ),
+        }
+    }
+
+    fn op_no_component(&mut self, i: usize) {
+        let fmu = self.slots[i].fmu;
+        let api = &fmu.api;
+        let c: fmi2Component = if self.rng.percent(50) { null_mut() } else { self.impostor.as_mut_ptr().cast() };
+        let k = self.rng.below(3);
+        let function = ["fmi2DoStep", "fmi2GetReal", "fmi2Reset"][k];
+        let what = || format!("{function} on {c:?}, which is no component");
+        // The refusal is told to the latest instance of this FMU made on this thread.
+        let witness = (0..self.slots.len())
+            .filter(|&j| std::ptr::eq(self.slots[j].fmu, fmu))
+            .max_by_key(|&j| self.slots[j].born)
+            .expect("slot i is one");
+        let before = self.slots[witness].log.len();
+        self.call(None, function, &what, &[fmi2Error], || unsafe {
+            match k {
+                0 => (api.fmi2DoStep)(c, 0.0, 1e-3, fmi2True),
+                1 => (api.fmi2GetReal)(c, [0u32].as_ptr(), 1, &mut 0.0),
+                _ => (api.fmi2Reset)(c),
             }
-            EnterInitializationMode => {
-                if self.call(
-                    Some(i),
-                    "fmi2EnterInitializationMode",
-                    &|| "fmi2EnterInitializationMode".into(),
-                    &[fmi2OK],
-                    || unsafe { (api.fmi2EnterInitializationMode)(c) },
-                ) == fmi2OK
-                {
-                    let now = &mut self.slots[i].now;
-                    (now.phase, now.time) = (InitializationMode, now.start);
-                }
-            }
-            ExitInitializationMode => {
-                // Fails if the parameters set do not make a valid model.
-                if self.call(
-                    Some(i),
-                    "fmi2ExitInitializationMode",
-                    &|| "fmi2ExitInitializationMode".into(),
-                    &[fmi2OK, fmi2Error],
-                    || unsafe { (api.fmi2ExitInitializationMode)(c) },
-                ) == fmi2OK
-                {
-                    self.slots[i].now.phase = StepComplete;
-                }
-            }
-            Terminate => {
-                if self.call(Some(i), "fmi2Terminate", &|| "fmi2Terminate".into(), &[fmi2OK], || unsafe {
-                    (api.fmi2Terminate)(c)
-                }) == fmi2OK
-                {
-                    self.slots[i].now.phase = Terminated;
-                }
-            }
-            Reset => {
-                if self.call(Some(i), "fmi2Reset", &|| "fmi2Reset".into(), &[fmi2OK], || unsafe { (api.fmi2Reset)(c) })
-                    == fmi2OK
-                {
-                    self.slots[i].now = Snap { phase: Instantiated, time: 0.0, start: 0.0, tainted: false };
-                }
-            }
-            GetReal | GetInteger => {
-                let real = op == GetReal;
-                let mut vrs = self.vrs(fmu, real);
-                if self.careful {
-                    vrs.retain(|&vr| Self::variable(fmu, vr, real).is_some());
-                }
-                let null_vr = !self.careful && !vrs.is_empty() && self.rng.percent(2);
-                let null_value = !self.careful && !vrs.is_empty() && self.rng.percent(2);
-                let known = vrs.iter().all(|&vr| Self::variable(fmu, vr, real).is_some());
-                // Insane inputs or parameters can make an output non-finite: the FMU then refuses
-                // the read (fmi2Error) rather than hand out inf or NaN.
-                let tainted = self.slots[i].now.tainted && !vrs.is_empty();
-                let expect: &[fmi2Status] = if null_vr || null_value || !known {
-                    &[fmi2Error]
-                } else if tainted {
-                    &[fmi2OK, fmi2Error]
-                } else {
-                    &[fmi2OK]
-                };
-                let (mut reals, mut ints) = (vec![f64::NAN; vrs.len()], vec![-7; vrs.len()]);
-                let vr_ptr = if null_vr { null() } else { vrs.as_ptr() };
-                let what = || {
-                    format!(
-                        "fmi2Get{}({vrs:?}, NULL vr {null_vr}, NULL value {null_value})",
-                        if real { "Real" } else { "Integer" }
-                    )
-                };
-                let status = if real {
-                    let v = if null_value { null_mut() } else { reals.as_mut_ptr() };
-                    self.call(Some(i), "fmi2GetReal", &what, expect, || unsafe {
-                        (api.fmi2GetReal)(c, vr_ptr, vrs.len(), v)
-                    })
-                } else {
-                    let v = if null_value { null_mut() } else { ints.as_mut_ptr() };
-                    self.call(Some(i), "fmi2GetInteger", &what, expect, || unsafe {
-                        (api.fmi2GetInteger)(c, vr_ptr, vrs.len(), v)
-                    })
-                };
-                let now = self.slots[i].now;
-                if status == fmi2OK && real && now.phase != Error && !now.tainted && !vrs.is_empty() {
-                    self.checked("values finite");
-                    if reals.iter().any(|x| !x.is_finite()) {
-                        self.violation(Some(i), format!("{}: values {reals:?} in {:?}", what(), now.phase));
-                    }
-                }
-                if status == fmi2OK && !real {
-                    for (&vr, &x) in vrs.iter().zip(&ints) {
-                        let items = Self::variable(fmu, vr, false).map_or(0, |v| v.items) as i32;
-                        if items > 0 && !(1..=items).contains(&x) {
-                            self.violation(Some(i), format!("{}: {x} is not an item", what()));
-                        }
-                    }
-                }
-            }
-            GetBooleanOrString | SetBooleanOrString => {
-                // Our models have no Boolean or String variables: only an empty request works.
-                let n = *self.rng.pick(&[0, 0, 1, 2]);
-                let vrs: Vec<u32> = (0..n).map(|_| self.rng.below(40) as u32).collect();
-                let expect = if n == 0 { fmi2OK } else { fmi2Error };
-                let (mut booleans, mut strings) = ([fmi2False; 2], [null(); 2]);
-                let which = self.rng.percent(50);
-                let function = match (op == GetBooleanOrString, which) {
-                    (true, true) => "fmi2GetBoolean",
-                    (true, false) => "fmi2GetString",
-                    (false, true) => "fmi2SetBoolean",
-                    (false, false) => "fmi2SetString",
-                };
-                let what = || format!("{function}({vrs:?})");
-                self.call(Some(i), function, &what, &[expect], || unsafe {
-                    match function {
-                        "fmi2GetBoolean" => (api.fmi2GetBoolean)(c, vrs.as_ptr(), n, booleans.as_mut_ptr()),
-                        "fmi2GetString" => (api.fmi2GetString)(c, vrs.as_ptr(), n, strings.as_mut_ptr()),
-                        "fmi2SetBoolean" => (api.fmi2SetBoolean)(c, vrs.as_ptr(), n, booleans.as_ptr()),
-                        _ => (api.fmi2SetString)(c, vrs.as_ptr(), n, strings.as_ptr()),
-                    }
-                });
-            }
-            SetReal => {
-                let candidates: Vec<&'static ScalarVariable> = {
-                    let inputs: Vec<_> =
-                        fmu.variables.iter().filter(|v| v.causality == "input" && v.is_real()).collect();
-                    let parameters: Vec<_> =
-                        fmu.variables.iter().filter(|v| v.causality == "parameter" && v.is_real()).collect();
-                    let careful = self.careful;
-                    (0..*self.rng.pick(&[1, 1, 1, 2, 3]))
-                        .map(|_| {
-                            if careful || self.rng.percent(65) || parameters.is_empty() {
-                                *self.rng.pick(&inputs)
-                            } else {
-                                *self.rng.pick(&parameters)
-                            }
-                        })
-                        .collect()
-                };
-                let mut vrs: Vec<u32> = candidates.iter().map(|v| v.vr).collect();
-                if !self.careful && self.rng.percent(8) {
-                    vrs.extend(self.vrs(fmu, true)); // anything: outputs, unknown, integer vrs
-                }
-                let values: Vec<f64> = vrs
-                    .iter()
-                    .map(|&vr| {
-                        let start = Self::variable(fmu, vr, true).and_then(|v| v.start).unwrap_or(0.0);
-                        match self.rng.below(10) {
-                            _ if self.careful => self.rng.uniform(-0.5, 0.5),
-                            0..=3 => self.rng.real(),
-                            4..=5 => start * self.rng.uniform(0.5, 1.5),
-                            _ => self.rng.uniform(-1.0, 1.0),
-                        }
-                    })
-                    .collect();
-                let null_array = !self.careful && self.rng.percent(2);
-                let rows: Vec<Option<&ScalarVariable>> = vrs.iter().map(|&vr| Self::variable(fmu, vr, true)).collect();
-                let certain_error = null_array
-                    || rows.iter().zip(&values).any(|(v, &x)| match v {
-                        None => true,
-                        Some(v) => {
-                            !x.is_finite()
-                                || !matches!(v.causality.as_str(), "input" | "parameter")
-                                || (phase == StepComplete && v.causality == "parameter" && v.variability == "fixed")
-                                || v.min.is_some_and(|m| x < m)
-                                || v.max.is_some_and(|m| x > m)
-                        }
-                    });
-                let certain_ok = !certain_error && rows.iter().all(|v| v.is_some_and(|v| v.causality == "input"));
-                let expect: &[fmi2Status] = if certain_error {
-                    &[fmi2Error]
-                } else if certain_ok {
-                    &[fmi2OK]
-                } else {
-                    &[fmi2OK, fmi2Error]
-                };
-                let what = || format!("fmi2SetReal({vrs:?} = {values:?}, NULL: {null_array})");
-                let v = if null_array { null() } else { values.as_ptr() };
-                if self.call(Some(i), "fmi2SetReal", &what, expect, || unsafe {
-                    (api.fmi2SetReal)(c, vrs.as_ptr(), vrs.len(), v)
-                }) == fmi2OK
-                {
-                    self.slots[i].now.tainted |= !values.iter().all(|&x| sane(x));
-                }
-            }
-            SetInteger => {
-                let vrs = self.vrs(fmu, false);
-                let values: Vec<i32> = vrs
-                    .iter()
-                    .map(|&vr| {
-                        let items = Self::variable(fmu, vr, false).map_or(1, |v| v.items.max(1)) as i32;
-                        if self.careful || self.rng.percent(75) {
-                            1 + self.rng.below(items as usize) as i32
-                        } else {
-                            *self.rng.pick(&[0, -1, items + 1, i32::MIN, i32::MAX])
-                        }
-                    })
-                    .collect();
-                let ok = vrs.iter().zip(&values).all(|(&vr, &x)| {
-                    Self::variable(fmu, vr, false)
-                        .is_some_and(|v| x >= 1 && x as usize <= v.items && standard_may_set(v, phase))
-                });
-                let what = || format!("fmi2SetInteger({vrs:?} = {values:?})");
-                self.call(Some(i), "fmi2SetInteger", &what, &[if ok { fmi2OK } else { fmi2Error }], || unsafe {
-                    (api.fmi2SetInteger)(c, vrs.as_ptr(), vrs.len(), values.as_ptr())
-                });
-            }
-            DoStep => {
-                let now = self.slots[i].now;
-                let t = match self.rng.below(100) {
-                    _ if self.careful => now.time,
-                    0..=84 => now.time,
-                    85..=89 => now.time + now.time.abs().max(1.0) * 1e-12,
-                    90..=94 => now.time + self.rng.uniform(-1.0, 1.0),
-                    _ => self.rng.real(),
-                };
-                let h = if self.careful {
-                    fmu.step_size * self.rng.uniform(0.5, 2.0)
-                } else {
-                    self.rng.step(fmu.step_size, self.huge_steps > 0)
-                };
-                if h > 1e3 && h.is_finite() {
-                    self.huge_steps = self.huge_steps.saturating_sub(1);
-                }
-                let certain_error = !(h.is_finite() && h > 0.0 && point_matches(t, now.time));
-                let what = || format!("fmi2DoStep(t = {t:e}, h = {h:e}) at time {:e}", now.time);
-                let expect: &[fmi2Status] = if certain_error { &[fmi2Error] } else { &[fmi2OK, fmi2Error] };
-                if self.call(Some(i), "fmi2DoStep", &what, expect, || unsafe { (api.fmi2DoStep)(c, t, h, fmi2True) })
-                    == fmi2OK
-                {
-                    let now = &mut self.slots[i].now;
-                    now.time = t + h;
-                    now.tainted |= now.time.abs() > SANE_TIME;
-                }
-            }
-            CancelStep => {
-                self.call(Some(i), "fmi2CancelStep", &|| "fmi2CancelStep".into(), &[fmi2Error], || unsafe {
-                    (api.fmi2CancelStep)(c)
-                });
-            }
-            NotProvided => {
-                let (mut unknown, known, dv, order) =
-                    ([self.rng.below(30) as u32], [self.rng.below(30) as u32], [1.0], [1]);
-                // A plant provides directional derivatives: ask it for an unknown no variable is.
-                if fmu.provides("fmi2GetDirectionalDerivative") {
-                    unknown[0] += 1000;
-                }
-                let mut out = [0.0];
-                let k = self.rng.below(3);
-                let function =
-                    ["fmi2GetDirectionalDerivative", "fmi2SetRealInputDerivatives", "fmi2GetRealOutputDerivatives"][k];
-                self.call(Some(i), function, &|| function.to_string(), &[fmi2Error], || unsafe {
-                    match k {
-                        0 => (api.fmi2GetDirectionalDerivative)(
-                            c,
-                            unknown.as_ptr(),
-                            1,
-                            known.as_ptr(),
-                            1,
-                            dv.as_ptr(),
-                            out.as_mut_ptr(),
-                        ),
-                        1 => (api.fmi2SetRealInputDerivatives)(c, known.as_ptr(), 1, order.as_ptr(), dv.as_ptr()),
-                        _ => {
-                            (api.fmi2GetRealOutputDerivatives)(c, unknown.as_ptr(), 1, order.as_ptr(), out.as_mut_ptr())
-                        }
-                    }
-                });
-            }
-            Status => {
-                let kind = if self.rng.percent(95) { *self.rng.pick(&KINDS) } else { self.rng.next() as u32 | 4 };
-                let k = self.rng.below(5);
-                let function = [
-                    "fmi2GetStatus",
-                    "fmi2GetRealStatus",
-                    "fmi2GetIntegerStatus",
-                    "fmi2GetBooleanStatus",
-                    "fmi2GetStringStatus",
-                ][k];
-                let has_value = matches!((k, kind), (1, fmi2LastSuccessfulTime) | (3, fmi2Terminated));
-                let expect = if kind > fmi2Terminated {
-                    fmi2Error
-                } else if has_value {
-                    fmi2OK
-                } else {
-                    fmi2Discard
-                };
-                let (mut status_value, mut real, mut int, mut boolean, mut string) =
-                    (fmi2Fatal, f64::NAN, -1, 7, null());
-                let what = || format!("{function}(kind {kind})");
-                let status = self.call(Some(i), function, &what, &[expect], || unsafe {
-                    match k {
-                        0 => (api.fmi2GetStatus)(c, kind, &mut status_value),
-                        1 => (api.fmi2GetRealStatus)(c, kind, &mut real),
-                        2 => (api.fmi2GetIntegerStatus)(c, kind, &mut int),
-                        3 => (api.fmi2GetBooleanStatus)(c, kind, &mut boolean),
-                        _ => (api.fmi2GetStringStatus)(c, kind, &mut string),
-                    }
-                });
-                let time = self.slots[i].now.time;
-                if status == fmi2OK && k == 1 {
-                    self.checked("fmi2LastSuccessfulTime = shadow time");
-                }
-                if status == fmi2OK && k == 1 && real.to_bits() != time.to_bits() {
-                    self.violation(
-                        Some(i),
-                        format!("fmi2LastSuccessfulTime = {real:e}, the shadow's time is {time:e}"),
-                    );
-                }
-                if status == fmi2OK && k == 3 && boolean != fmi2False {
-                    self.violation(Some(i), format!("fmi2Terminated = {boolean}"));
-                }
-            }
-            GetFmuState => {
-                let existing = if self.slots[i].states.len() >= MAX_STATES || self.rng.percent(35) {
-                    self.pool_state(i)
-                } else {
-                    0
-                };
-                let own = self.slots[i].states.contains_key(&existing);
-                let null_pointer = self.rng.percent(2);
-                let expect = if null_pointer || (existing != 0 && !own) { fmi2Error } else { fmi2OK };
-                let mut state = existing as fmi2FMUstate;
-                let what = || format!("fmi2GetFMUstate(*FMUstate = {existing:#x}, own: {own}, NULL: {null_pointer})");
-                let p = if null_pointer { null_mut() } else { &mut state as *mut fmi2FMUstate };
-                let snap = self.slots[i].now;
-                if self.call(Some(i), "fmi2GetFMUstate", &what, &[expect], || unsafe { (api.fmi2GetFMUstate)(c, p) })
-                    == fmi2OK
-                {
-                    let got = state as usize;
-                    if (own && got != existing) || (!own && (got == 0 || self.any_live(got))) {
-                        self.violation(Some(i), format!("{}: returned {got:#x}", what()));
-                    }
-                    self.slots[i].states.insert(got, snap);
-                }
-                if self.slots[i].states.len() > MAX_STATES {
-                    let first = *self.slots[i].states.keys().next().unwrap();
-                    self.free_state(i, first);
-                }
-            }
-            SetFmuState => {
-                let own = self.slots[i].states.keys().copied().collect::<Vec<_>>();
-                let state = if self.careful && !own.is_empty() { *self.rng.pick(&own) } else { self.pool_state(i) };
-                let snap = self.slots[i].states.get(&state).copied();
-                let what = || format!("fmi2SetFMUstate({state:#x}, own: {})", snap.is_some());
-                if self.call(
-                    Some(i),
-                    "fmi2SetFMUstate",
-                    &what,
-                    &[if snap.is_some() { fmi2OK } else { fmi2Error }],
-                    || unsafe { (api.fmi2SetFMUstate)(c, state as fmi2FMUstate) },
-                ) == fmi2OK
-                {
-                    if let Some(snap) = snap {
-                        self.slots[i].now = snap;
-                    }
-                }
-            }
-            FreeFmuState => {
-                let state = self.pool_state(i);
-                self.free_state(i, state);
-            }
-            Serialize => {
-                let state = self.pool_state(i);
-                let snap = self.slots[i].states.get(&state).copied();
-                let expect = if snap.is_some() { fmi2OK } else { fmi2Error };
-                let mut size = usize::MAX;
-                let what = || format!("fmi2SerializedFMUstateSize({state:#x}, own: {})", snap.is_some());
-                if self.call(Some(i), "fmi2SerializedFMUstateSize", &what, &[expect], || unsafe {
-                    (api.fmi2SerializedFMUstateSize)(c, state as fmi2FMUstate, &mut size)
-                }) != fmi2OK
-                {
-                    return;
-                }
-                let room = match self.rng.below(10) {
-                    0 => size.saturating_sub(1 + self.rng.below(size)),
-                    1 => size + self.rng.below(64),
-                    _ => size,
-                };
-                let mut bytes = vec![0u8; room];
-                let phase = self.slots[i].now.phase;
-                let what = || format!("fmi2SerializeFMUstate({state:#x}, room {room} for {size})");
-                let expect = if room >= size { fmi2OK } else { fmi2Error };
-                if self.call(Some(i), "fmi2SerializeFMUstate", &what, &[expect], || unsafe {
-                    (api.fmi2SerializeFMUstate)(c, state as fmi2FMUstate, bytes.as_mut_ptr().cast(), room)
-                }) == fmi2OK
-                {
-                    bytes.truncate(size);
-                    let snap = snap.expect("own state");
-                    match blob_snap(&bytes, snap.tainted) {
-                        Some(read) if read.phase == snap.phase && read.time.to_bits() == snap.time.to_bits() => {
-                            self.blobs.push(Blob { model: fmu.model.as_str(), bytes, snap });
-                            self.trim();
-                        }
-                        read => self.violation(
-                            Some(i),
-                            format!("{}: the blob holds {read:?}, the shadow {snap:?} (instance in {phase:?})", what()),
-                        ),
-                    }
-                }
-            }
-            Deserialize => self.deserialize(i),
-            Probe => {
-                // fmi2GetFMUstate + fmi2SerializeFMUstate + fmi2FreeFMUstate, allowed in every
-                // state: the state machine state and the time, as the FMU has them.
-                let slot = &self.slots[i];
-                let records = slot.log.len();
-                let mut state: fmi2FMUstate = null_mut();
-                let got = unsafe { (api.fmi2GetFMUstate)(c, &mut state) };
-                let blob = if got == fmi2OK { slot.fmu_blob(state) } else { None };
-                let freed = if got == fmi2OK { unsafe { (api.fmi2FreeFMUstate)(c, &mut state) } } else { fmi2Error };
-                slot.log.truncate(records);
-                let now = slot.now;
-                self.calls += 4;
-                self.checked("state and time = shadow (probe)");
-                match blob.as_deref().and_then(|b| blob_snap(b, false)) {
-                    // An instance whose insane values made an output non-finite is in error, and
-                    // its state cannot be serialized (the framework refuses such a blob, with the
-                    // reason): nothing to compare.
-                    None if got == fmi2OK && freed == fmi2OK && now.tainted && now.phase == Error => {}
-                    Some(read)
-                        if got == fmi2OK
-                            && freed == fmi2OK
-                            && read.phase == now.phase
-                            && read.time.to_bits() == now.time.to_bits() => {}
-                    read => self.violation(
-                        Some(i),
-                        format!("probe: the FMU is in {read:?} (statuses {got}, {freed}), the shadow says {now:?}"),
-                    ),
-                }
-            }
-            NoComponent => {
-                let c: fmi2Component =
-                    if self.rng.percent(50) { null_mut() } else { self.impostor.as_mut_ptr().cast() };
-                let k = self.rng.below(3);
-                let function = ["fmi2DoStep", "fmi2GetReal", "fmi2Reset"][k];
-                let what = || format!("{function} on {c:?}, which is no component");
-                // The refusal is told to the latest instance of this FMU made on this thread.
-                let witness = (0..self.slots.len())
-                    .filter(|&j| std::ptr::eq(self.slots[j].fmu, fmu))
-                    .max_by_key(|&j| self.slots[j].born)
-                    .expect("slot i is one");
-                let before = self.slots[witness].log.len();
-                self.call(None, function, &what, &[fmi2Error], || unsafe {
-                    match k {
-                        0 => (api.fmi2DoStep)(c, 0.0, 1e-3, fmi2True),
-                        1 => (api.fmi2GetReal)(c, [0u32].as_ptr(), 1, &mut 0.0),
-                        _ => (api.fmi2Reset)(c),
-                    }
-                });
-                unsafe { (api.fmi2FreeInstance)(c) };
-                let records = self.slots[witness].log.records();
-                let told = records[before..]
-                    .iter()
-                    .filter(|r| {
-                        r.category == "logStatusError"
-                            && (r.message.contains("is not a live instance")
-                                || r.message.contains("the component is NULL"))
-                    })
-                    .count();
-                if told != 2 || records.len() != before + 2 {
-                    self.violation(
-                        Some(witness),
-                        format!(
-                            "{}: expected two refusals in this thread's latest instance's log, got {:?}",
-                            what(),
-                            &records[before..]
-                        ),
-                    );
-                }
-                self.slots[witness].log.truncate(before);
-                if self.impostor.iter().any(|&w| w != 0) {
-                    self.violation(None, "an FMU wrote through a pointer that is no component".into());
-                }
-            }
-            NoInstance => {
-                let (platform, version) =
-                    unsafe { (CStr::from_ptr((api.fmi2GetTypesPlatform)()), CStr::from_ptr((api.fmi2GetVersion)())) };
-                self.calls += 2;
-                if platform != c"default" || version != c"2.0" {
-                    self.violation(None, format!("fmi2GetTypesPlatform {platform:?}, fmi2GetVersion {version:?}"));
-                }
-            }
+        });
+        unsafe { (api.fmi2FreeInstance)(c) };
+        let records = self.slots[witness].log.records();
+        let told = records[before..]
+            .iter()
+            .filter(|r| {
+                r.category == "logStatusError"
+                    && (r.message.contains("is not a live instance") || r.message.contains("the component is NULL"))
+            })
+            .count();
+        if told != 2 || records.len() != before + 2 {
+            self.violation(
+                Some(witness),
+                format!(
+                    "{}: expected two refusals in this thread's latest instance's log, got {:?}",
+                    what(),
+                    &records[before..]
+                ),
+            );
+        }
+        self.slots[witness].log.truncate(before);
+        if self.impostor.iter().any(|&w| w != 0) {
+            self.violation(None, "an FMU wrote through a pointer that is no component".into());
+        }
+    }
+
+    fn op_no_instance(&mut self, i: usize) {
+        let fmu = self.slots[i].fmu;
+        let api = &fmu.api;
+        let (platform, version) =
+            unsafe { (CStr::from_ptr((api.fmi2GetTypesPlatform)()), CStr::from_ptr((api.fmi2GetVersion)())) };
+        self.calls += 2;
+        if platform != c"default" || version != c"2.0" {
+            self.violation(None, format!("fmi2GetTypesPlatform {platform:?}, fmi2GetVersion {version:?}"));
         }
     }
 
