@@ -3,7 +3,9 @@
 # through scripts/bootstrap.sh --for test, a local .venv with the Python tools), then
 #   0. the gates: cargo fmt --check (workspace and fuzz/), clippy with -D warnings, ruff check and
 #      ruff format --check; all four run, and the script stops naming those that failed;
-#   1. cargo test: unit tests of the framework and models, ABI integration tests;
+#   1. cargo test: unit tests of the framework and models, ABI integration tests; then the
+#      proof that a new FMU is one folder (tests/abi/tests/fifth_fmu.rs, ignored by default:
+#      it builds a copy of the workspace in target/fifth-fmu/);
 #   2. with a nightly toolchain (`cargo +nightly`): the ABI tests again under AddressSanitizer +
 #      LeakSanitizer (scripts/sanitize.sh) and a 25 s smoke run of each fuzz target
 #      (scripts/fuzz.sh); without one it says that it skipped them;
@@ -43,6 +45,8 @@ fi
 
 echo "[test] cargo test"
 cargo test --workspace --quiet
+echo "[test] a fifth FMU is one folder (tests/abi/tests/fifth_fmu.rs)"
+cargo test -p abi-tests --test fifth_fmu --quiet -- --ignored
 
 # Asked of rustup first, so that a machine without nightly is never made to download it.
 if rustup toolchain list 2>/dev/null | grep '^nightly' >/dev/null && cargo +nightly --version >/dev/null 2>&1; then
