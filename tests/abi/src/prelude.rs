@@ -13,5 +13,6 @@ pub use crate::locate::{
 pub use crate::log::{memory_calls, Log, LogRecord};
 pub use crate::model_exchange::MeRows;
 pub use crate::standard::{
-    blob_phase, blob_time, standard_allows, standard_allows_me, standard_may_set, standard_may_set_me, Phase,
+    blob_internal_values, blob_phase, blob_time, standard_allows, standard_allows_me, standard_may_set,
+    standard_may_set_me, Phase,
 };

@@ -66,6 +66,21 @@ pub fn blob_phase(blob: &[u8]) -> Option<Phase> {
     Phase::from_code(*blob.get(at)?)
 }
 
+/// The number of internal values (integrator memory, controller states that are not
+/// variables) in a serialized FMU state: after the variable records (vr 4, kind 1, value 8 for
+/// a Real or 4 for an Integer), if the blob is long enough.
+pub fn blob_internal_values(blob: &[u8]) -> Option<usize> {
+    let word = |at: usize| Some(u32::from_le_bytes(blob.get(at..at + 4)?.try_into().ok()?) as usize);
+    // Phase code and three flags, time, start time, tolerance, interface.
+    let mut at = 12 + u16::from_le_bytes([*blob.get(10)?, *blob.get(11)?]) as usize + 4 + 24 + 1;
+    let variables = word(at)?;
+    at += 4;
+    for _ in 0..variables {
+        at += 4 + 1 + if *blob.get(at + 4)? == 0 { 8 } else { 4 };
+    }
+    word(at)
+}
+
 /// The time recorded in a serialized FMU state (4 bytes after the phase code).
 pub fn blob_time(blob: &[u8]) -> Option<f64> {
     let at = 12 + u16::from_le_bytes([*blob.get(10)?, *blob.get(11)?]) as usize + 4;

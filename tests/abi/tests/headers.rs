@@ -10,7 +10,7 @@ use std::marker::PhantomData;
 use std::mem::{align_of, offset_of, size_of};
 use std::sync::Mutex;
 
-use abi_tests::prelude::{assert_bit_identical, workspace_root, Api, Fmu, PLANT};
+use abi_tests::prelude::{assert_bit_identical, models, workspace_root, Api, Fmu, PLANT};
 use fmi_sys::fmi2 as sys;
 use fmu_framework::ffi;
 
@@ -451,14 +451,21 @@ fn the_library_works_through_bindings_generated_from_the_headers() {
             b.fmi2GetNominalsOfContinuousStates.is_ok(),
         ]
     };
-    assert!(
-        !model_exchange_exports(&Fmu::load(abi_tests::prelude::CONTROLLER).path).contains(&true),
-        "a Co-Simulation-only FMU exports Model Exchange functions"
-    );
-    assert!(
-        !model_exchange_exports(&Fmu::load(PLANT).path).contains(&false),
-        "the plant lacks a Model Exchange function"
-    );
+    // Every FMU exports the Model Exchange functions exactly if its description declares
+    // <ModelExchange>; the registry has FMUs of both kinds, so neither case goes unchecked.
+    let mut kinds = [false; 2];
+    for model in models() {
+        let fmu = Fmu::load(model);
+        let serves = fmu.xml.contains("<ModelExchange");
+        kinds[usize::from(serves)] = true;
+        let exports = model_exchange_exports(&fmu.path);
+        if serves {
+            assert!(!exports.contains(&false), "{model} serves Model Exchange but lacks one of its functions");
+        } else {
+            assert!(!exports.contains(&true), "{model}, a Co-Simulation-only FMU, exports Model Exchange functions");
+        }
+    }
+    assert_eq!(kinds, [true; 2], "the registry has no FMU of one kind (Co-Simulation only, Model Exchange)");
     let fmu = Fmu::load(PLANT);
     // SAFETY: an FMU library; the bindings type each symbol as the header declares it.
     let b = unsafe { sys::Fmi2Binding::new(&fmu.path) }.expect("load with fmi-sys");

@@ -207,8 +207,9 @@ fn a_failed_step_leaves_a_state_that_serializes_and_reads_back() {
         inst.ok(inst.set_real(&[input.vr], &[1e308]), &format!("{model}: {} = 1e308", input.name));
         let before_step = snapshot(&inst);
         let status = inst.do_step(1e-3, 1e300);
-        if model == ARM2_CONTROLLER {
-            // No internal state: its step has nothing that could fail.
+        if blob_internal_values(&before_step) == Some(0) {
+            // No internal state (a static law, like the arm's controller): its step has nothing
+            // that could fail.
             assert_eq!(status, fmi2OK, "{model}: doStep(h = 1e300)");
             let blob = snapshot(&inst);
             let (status, mut state) = inst.deserialize(&blob);
