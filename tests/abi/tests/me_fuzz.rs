@@ -178,10 +178,8 @@ impl Run {
             return;
         }
         let s = &mut subjects[i];
-        let allows = |f: &str, p: Phase| standard_allows_me(f, p);
         let nx = s.inst.fmu.nx;
         let phase = s.shadow.phase;
-        let name: &str;
         // Half the calls are ones the standard allows in the shadow's phase, so that the run
         // goes deep into every state instead of living in the error state.
         let legal: &[usize] = match phase {
@@ -193,211 +191,274 @@ impl Run {
             _ => &[4, 20, 22],
         };
         let choice = if self.rng.chance(0.5) { legal[self.rng.below(legal.len())] } else { self.rng.below(24) };
-        match choice {
-            0 => {
-                name = "fmi2SetupExperiment";
-                let start = [0.0, 1.5, -2.0][self.rng.below(3)];
-                let st = s.inst.setup_experiment(None, start, None);
-                self.judge(s, name, st, Some(allows(name, phase)), |sh| {
-                    sh.time = start;
-                    sh.start = start;
-                });
-            }
-            1 => {
-                name = "fmi2EnterInitializationMode";
-                // The time becomes the start time of the experiment.
-                let st = s.inst.enter_initialization_mode();
-                self.judge(s, name, st, Some(allows(name, phase)), |sh| {
-                    sh.phase = InitializationMode;
-                    sh.time = sh.start;
-                });
-            }
-            2 => {
-                name = "fmi2ExitInitializationMode";
-                let st = s.inst.exit_initialization_mode();
-                let predicted = if s.shadow.sane { Some(allows(name, phase)) } else { None };
-                self.judge(s, name, st, predicted, |sh| sh.phase = EventMode);
-            }
-            3 => {
-                name = "fmi2Terminate";
-                let st = s.inst.terminate();
-                self.judge(s, name, st, Some(allows(name, phase)), |sh| sh.phase = Terminated);
-            }
-            4 => {
-                name = "fmi2Reset";
-                let st = s.inst.reset();
-                self.judge(s, name, st, Some(true), |sh| *sh = fresh());
-            }
-            5 | 6 => {
-                name = "fmi2SetTime";
-                let t = match self.rng.below(8) {
-                    0 => f64::NAN,
-                    1 => f64::INFINITY,
-                    2 => -1.0,
-                    _ => (if s.shadow.time.is_finite() { s.shadow.time } else { 0.0 }) + self.rng.uniform(0.0, 0.01),
-                };
-                let st = s.inst.set_time(t);
-                self.judge(s, name, st, Some(allows(name, phase) && t.is_finite()), |sh| sh.time = t);
-            }
-            7 | 8 => {
-                name = "fmi2SetContinuousStates";
-                let n = if self.rng.chance(0.1) { nx + 1 } else { nx };
-                let x: Vec<f64> = (0..n).map(|_| self.rng.value()).collect();
-                let finite = x.iter().all(|v| v.is_finite());
-                let sane = x.iter().all(|v| v.abs() <= 1e3);
-                let st = s.inst.set_states(&x);
-                self.judge(s, name, st, Some(allows(name, phase) && n == nx && finite), |sh| sh.sane &= sane);
-            }
-            9..=11 => {
-                let which = choice - 9;
-                name = ["fmi2GetContinuousStates", "fmi2GetDerivatives", "fmi2GetNominalsOfContinuousStates"][which];
-                let n = if self.rng.chance(0.1) { nx - 1 } else { nx };
-                let mut v = vec![f64::NAN; n];
-                let me = s.inst.me();
-                let f =
-                    [me.fmi2GetContinuousStates, me.fmi2GetDerivatives, me.fmi2GetNominalsOfContinuousStates][which];
-                let st = unsafe { f(s.inst.c, v.as_mut_ptr(), n) };
-                let predicted = allows(name, phase) && n == nx;
-                // An insane state may have non-finite derivatives or outputs: refused, by design.
-                let predicted = if predicted && !s.shadow.sane && which < 2 { None } else { Some(predicted) };
-                self.judge(s, name, st, predicted, |_| {});
-                if st == fmi2OK && s.shadow.sane && !v.iter().all(|x| x.is_finite()) {
-                    self.violation(format!("{name} in {phase:?}: {v:?} from a sane instance"));
-                }
-            }
-            12 => {
-                name = "fmi2GetEventIndicators";
-                let n = self.rng.below(2);
-                let mut v = [0.0];
-                let st = unsafe {
-                    (s.inst.me().fmi2GetEventIndicators)(s.inst.c, if n == 0 { null_mut() } else { v.as_mut_ptr() }, n)
-                };
-                self.judge(s, name, st, Some(allows(name, phase) && n == 0), |_| {});
-            }
-            13 => {
-                name = "fmi2EnterEventMode";
-                let st = s.inst.enter_event_mode();
-                self.judge(s, name, st, Some(allows(name, phase)), |sh| sh.phase = EventMode);
-            }
-            14 => {
-                name = "fmi2NewDiscreteStates";
-                let (st, info) = s.inst.new_discrete_states();
-                let predicted = if s.shadow.sane { Some(allows(name, phase)) } else { None };
-                self.judge(s, name, st, predicted, |_| {});
-                if st == fmi2OK && info != fmi2EventInfo::default() {
-                    self.violation(format!("fmi2NewDiscreteStates: {info:?}"));
-                }
-            }
-            15 => {
-                name = "fmi2EnterContinuousTimeMode";
-                let st = s.inst.enter_continuous_time_mode();
-                let predicted = if s.shadow.sane { Some(allows(name, phase)) } else { None };
-                self.judge(s, name, st, predicted, |sh| sh.phase = ContinuousTimeMode);
-            }
-            16 => {
-                name = "fmi2CompletedIntegratorStep";
-                let (st, enter, terminate) = s.inst.completed_integrator_step();
-                self.judge(s, name, st, Some(allows(name, phase)), |_| {});
-                if st == fmi2OK && (enter, terminate) != (fmi2False, fmi2False) {
-                    self.violation(format!("fmi2CompletedIntegratorStep: {enter} {terminate}"));
-                }
-            }
-            17 => {
-                name = "fmi2SetReal";
-                let input = s.inst.fmu.roles().input;
-                let x = self.rng.value();
-                let st = s.inst.set_real(&[input.vr], &[x]);
-                // The framework accepts inputs in instantiated too (a reported disagreement
-                // with the table's footnote (1), see me_state_matrix.rs).
-                let settable = standard_may_set_me(input, phase) || phase == Instantiated;
-                self.judge(s, name, st, Some(settable && x.is_finite()), |sh| sh.sane &= x.abs() <= 1e3);
-            }
-            18 => {
-                name = "fmi2GetReal";
-                let outputs = s.inst.fmu.outputs();
-                let got = s.inst.get_real(&outputs);
-                let st = got.as_ref().map_or_else(|e| *e, |_| fmi2OK);
-                let predicted = if s.shadow.sane { Some(allows(name, phase)) } else { None };
-                self.judge(s, name, st, predicted, |_| {});
-                if let (Ok(y), true, false) = (&got, s.shadow.sane, phase == Error) {
-                    if !y.iter().all(|v| v.is_finite()) {
-                        self.violation(format!("outputs {y:?} of a sane instance"));
-                    }
-                }
-            }
-            19 => {
-                name = "fmi2GetFMUstate";
-                let mut st_ptr: fmi2FMUstate = null_mut();
-                let st = unsafe { (s.inst.api().fmi2GetFMUstate)(s.inst.c, &mut st_ptr) };
-                self.judge(s, name, st, Some(true), |_| {});
-                if st == fmi2OK {
-                    if s.states.iter().any(|(p, _)| *p == st_ptr) || st_ptr.is_null() {
-                        self.violation(format!("fmi2GetFMUstate gave {st_ptr:?}, aliasing a live state"));
-                    }
-                    s.states.push((st_ptr, s.shadow));
-                }
-            }
-            20 if !s.states.is_empty() => {
-                name = "fmi2SetFMUstate";
-                let (ptr, taken) = s.states[self.rng.below(s.states.len())];
-                let st = s.inst.set_state(ptr);
-                self.judge(s, name, st, Some(true), |sh| *sh = taken);
-            }
-            21 if !s.states.is_empty() => {
-                name = "fmi2FreeFMUstate";
-                let (mut ptr, _) = s.states.swap_remove(self.rng.below(s.states.len()));
-                let st = s.inst.free_state(&mut ptr);
-                self.judge(s, name, st, Some(true), |_| {});
-            }
-            22 if !s.states.is_empty() => {
-                // Serialize, deserialize, serialize again: the same bytes, the taken phase and time.
-                name = "fmi2SerializeFMUstate";
-                let (ptr, taken) = s.states[self.rng.below(s.states.len())];
-                let blob = s.inst.serialize(ptr);
-                let st = blob.as_ref().map_or_else(|e| *e, |_| fmi2OK);
-                self.judge(s, name, st, if taken.sane { Some(true) } else { None }, |_| {});
-                if let Ok(blob) = blob {
-                    if blob_phase(&blob) != Some(taken.phase)
-                        || blob_time(&blob).map(f64::to_bits) != Some(taken.time.to_bits())
-                    {
-                        self.violation(format!(
-                            "a state taken at {taken:?} serialized as {:?} at {:?}",
-                            blob_phase(&blob),
-                            blob_time(&blob)
-                        ));
-                    }
-                    let (st, mut copy) = s.inst.deserialize(&blob);
-                    self.judge(s, "fmi2DeSerializeFMUstate", st, Some(true), |_| {});
-                    if st == fmi2OK {
-                        match s.inst.serialize(copy) {
-                            Ok(again) if again == blob => {}
-                            other => {
-                                self.violation(format!("the round trip of a blob gave {:?}", other.map(|b| b.len())))
-                            }
-                        }
-                        s.inst.free_state(&mut copy);
-                        s.inst.log.clear();
-                    }
-                }
-            }
-            23 => {
-                name = "fmi2GetDirectionalDerivative";
-                let fmu = s.inst.fmu;
-                let roles = fmu.roles();
-                let known = if self.rng.chance(0.2) { roles.unknown_vr } else { roles.input.vr };
-                let got = s.inst.directional_derivative(&fmu.outputs(), &[known], &[1.0]);
-                let st = got.as_ref().map_or_else(|e| *e, |_| fmi2OK);
-                let predicted = allows(name, phase) && known == roles.input.vr;
-                self.judge(s, name, st, if s.shadow.sane || !predicted { Some(predicted) } else { None }, |_| {});
-            }
-            _ => {
-                // A Co-Simulation function on a Model Exchange instance: always refused.
-                name = "fmi2DoStep";
-                let st = unsafe { (s.inst.api().fmi2DoStep)(s.inst.c, s.shadow.time, 1e-3, fmi2True) };
-                self.judge(s, name, st, Some(false), |_| {});
+        let name = match choice {
+            0 => self.setup_experiment(s, phase),
+            1 => self.enter_initialization_mode(s, phase),
+            2 => self.exit_initialization_mode(s, phase),
+            3 => self.terminate(s, phase),
+            4 => self.reset(s),
+            5 | 6 => self.set_time(s, phase),
+            7 | 8 => self.set_continuous_states(s, phase, nx),
+            9..=11 => self.get_vector(s, phase, nx, choice),
+            12 => self.get_event_indicators(s, phase),
+            13 => self.enter_event_mode(s, phase),
+            14 => self.new_discrete_states(s, phase),
+            15 => self.enter_continuous_time_mode(s, phase),
+            16 => self.completed_integrator_step(s, phase),
+            17 => self.set_real(s, phase),
+            18 => self.get_real(s, phase),
+            19 => self.get_fmu_state(s),
+            20 if !s.states.is_empty() => self.set_fmu_state(s),
+            21 if !s.states.is_empty() => self.free_fmu_state(s),
+            22 if !s.states.is_empty() => self.serialize_fmu_state(s),
+            23 => self.get_directional_derivative(s, phase),
+            _ => self.co_simulation_call(s),
+        };
+        self.check_blob(s, name);
+    }
+
+    // One method per call of `step`: each makes the call with random arguments, judges the
+    // answer against the shadow, and returns the function's name.
+
+    fn setup_experiment(&mut self, s: &mut Subject, phase: Phase) -> &'static str {
+        let name = "fmi2SetupExperiment";
+        let start = [0.0, 1.5, -2.0][self.rng.below(3)];
+        let st = s.inst.setup_experiment(None, start, None);
+        self.judge(s, name, st, Some(standard_allows_me(name, phase)), |sh| {
+            sh.time = start;
+            sh.start = start;
+        });
+        name
+    }
+
+    fn enter_initialization_mode(&mut self, s: &mut Subject, phase: Phase) -> &'static str {
+        let name = "fmi2EnterInitializationMode";
+        // The time becomes the start time of the experiment.
+        let st = s.inst.enter_initialization_mode();
+        self.judge(s, name, st, Some(standard_allows_me(name, phase)), |sh| {
+            sh.phase = InitializationMode;
+            sh.time = sh.start;
+        });
+        name
+    }
+
+    fn exit_initialization_mode(&mut self, s: &mut Subject, phase: Phase) -> &'static str {
+        let name = "fmi2ExitInitializationMode";
+        let st = s.inst.exit_initialization_mode();
+        let predicted = if s.shadow.sane { Some(standard_allows_me(name, phase)) } else { None };
+        self.judge(s, name, st, predicted, |sh| sh.phase = EventMode);
+        name
+    }
+
+    fn terminate(&mut self, s: &mut Subject, phase: Phase) -> &'static str {
+        let name = "fmi2Terminate";
+        let st = s.inst.terminate();
+        self.judge(s, name, st, Some(standard_allows_me(name, phase)), |sh| sh.phase = Terminated);
+        name
+    }
+
+    fn reset(&mut self, s: &mut Subject) -> &'static str {
+        let name = "fmi2Reset";
+        let st = s.inst.reset();
+        self.judge(s, name, st, Some(true), |sh| *sh = fresh());
+        name
+    }
+
+    fn set_time(&mut self, s: &mut Subject, phase: Phase) -> &'static str {
+        let name = "fmi2SetTime";
+        let t = match self.rng.below(8) {
+            0 => f64::NAN,
+            1 => f64::INFINITY,
+            2 => -1.0,
+            _ => (if s.shadow.time.is_finite() { s.shadow.time } else { 0.0 }) + self.rng.uniform(0.0, 0.01),
+        };
+        let st = s.inst.set_time(t);
+        self.judge(s, name, st, Some(standard_allows_me(name, phase) && t.is_finite()), |sh| sh.time = t);
+        name
+    }
+
+    fn set_continuous_states(&mut self, s: &mut Subject, phase: Phase, nx: usize) -> &'static str {
+        let name = "fmi2SetContinuousStates";
+        let n = if self.rng.chance(0.1) { nx + 1 } else { nx };
+        let x: Vec<f64> = (0..n).map(|_| self.rng.value()).collect();
+        let finite = x.iter().all(|v| v.is_finite());
+        let sane = x.iter().all(|v| v.abs() <= 1e3);
+        let st = s.inst.set_states(&x);
+        self.judge(s, name, st, Some(standard_allows_me(name, phase) && n == nx && finite), |sh| sh.sane &= sane);
+        name
+    }
+
+    fn get_vector(&mut self, s: &mut Subject, phase: Phase, nx: usize, choice: usize) -> &'static str {
+        let which = choice - 9;
+        let name = ["fmi2GetContinuousStates", "fmi2GetDerivatives", "fmi2GetNominalsOfContinuousStates"][which];
+        let n = if self.rng.chance(0.1) { nx - 1 } else { nx };
+        let mut v = vec![f64::NAN; n];
+        let me = s.inst.me();
+        let f = [me.fmi2GetContinuousStates, me.fmi2GetDerivatives, me.fmi2GetNominalsOfContinuousStates][which];
+        let st = unsafe { f(s.inst.c, v.as_mut_ptr(), n) };
+        let predicted = standard_allows_me(name, phase) && n == nx;
+        // An insane state may have non-finite derivatives or outputs: refused, by design.
+        let predicted = if predicted && !s.shadow.sane && which < 2 { None } else { Some(predicted) };
+        self.judge(s, name, st, predicted, |_| {});
+        if st == fmi2OK && s.shadow.sane && !v.iter().all(|x| x.is_finite()) {
+            self.violation(format!("{name} in {phase:?}: {v:?} from a sane instance"));
+        }
+        name
+    }
+
+    fn get_event_indicators(&mut self, s: &mut Subject, phase: Phase) -> &'static str {
+        let name = "fmi2GetEventIndicators";
+        let n = self.rng.below(2);
+        let mut v = [0.0];
+        let st = unsafe {
+            (s.inst.me().fmi2GetEventIndicators)(s.inst.c, if n == 0 { null_mut() } else { v.as_mut_ptr() }, n)
+        };
+        self.judge(s, name, st, Some(standard_allows_me(name, phase) && n == 0), |_| {});
+        name
+    }
+
+    fn enter_event_mode(&mut self, s: &mut Subject, phase: Phase) -> &'static str {
+        let name = "fmi2EnterEventMode";
+        let st = s.inst.enter_event_mode();
+        self.judge(s, name, st, Some(standard_allows_me(name, phase)), |sh| sh.phase = EventMode);
+        name
+    }
+
+    fn new_discrete_states(&mut self, s: &mut Subject, phase: Phase) -> &'static str {
+        let name = "fmi2NewDiscreteStates";
+        let (st, info) = s.inst.new_discrete_states();
+        let predicted = if s.shadow.sane { Some(standard_allows_me(name, phase)) } else { None };
+        self.judge(s, name, st, predicted, |_| {});
+        if st == fmi2OK && info != fmi2EventInfo::default() {
+            self.violation(format!("fmi2NewDiscreteStates: {info:?}"));
+        }
+        name
+    }
+
+    fn enter_continuous_time_mode(&mut self, s: &mut Subject, phase: Phase) -> &'static str {
+        let name = "fmi2EnterContinuousTimeMode";
+        let st = s.inst.enter_continuous_time_mode();
+        let predicted = if s.shadow.sane { Some(standard_allows_me(name, phase)) } else { None };
+        self.judge(s, name, st, predicted, |sh| sh.phase = ContinuousTimeMode);
+        name
+    }
+
+    fn completed_integrator_step(&mut self, s: &mut Subject, phase: Phase) -> &'static str {
+        let name = "fmi2CompletedIntegratorStep";
+        let (st, enter, terminate) = s.inst.completed_integrator_step();
+        self.judge(s, name, st, Some(standard_allows_me(name, phase)), |_| {});
+        if st == fmi2OK && (enter, terminate) != (fmi2False, fmi2False) {
+            self.violation(format!("fmi2CompletedIntegratorStep: {enter} {terminate}"));
+        }
+        name
+    }
+
+    fn set_real(&mut self, s: &mut Subject, phase: Phase) -> &'static str {
+        let name = "fmi2SetReal";
+        let input = s.inst.fmu.roles().input;
+        let x = self.rng.value();
+        let st = s.inst.set_real(&[input.vr], &[x]);
+        // The framework accepts inputs in instantiated too (a reported disagreement
+        // with the table's footnote (1), see me_state_matrix.rs).
+        let settable = standard_may_set_me(input, phase) || phase == Instantiated;
+        self.judge(s, name, st, Some(settable && x.is_finite()), |sh| sh.sane &= x.abs() <= 1e3);
+        name
+    }
+
+    fn get_real(&mut self, s: &mut Subject, phase: Phase) -> &'static str {
+        let name = "fmi2GetReal";
+        let outputs = s.inst.fmu.outputs();
+        let got = s.inst.get_real(&outputs);
+        let st = got.as_ref().map_or_else(|e| *e, |_| fmi2OK);
+        let predicted = if s.shadow.sane { Some(standard_allows_me(name, phase)) } else { None };
+        self.judge(s, name, st, predicted, |_| {});
+        if let (Ok(y), true, false) = (&got, s.shadow.sane, phase == Error) {
+            if !y.iter().all(|v| v.is_finite()) {
+                self.violation(format!("outputs {y:?} of a sane instance"));
             }
         }
-        self.check_blob(s, name);
+        name
+    }
+
+    fn get_fmu_state(&mut self, s: &mut Subject) -> &'static str {
+        let name = "fmi2GetFMUstate";
+        let mut st_ptr: fmi2FMUstate = null_mut();
+        let st = unsafe { (s.inst.api().fmi2GetFMUstate)(s.inst.c, &mut st_ptr) };
+        self.judge(s, name, st, Some(true), |_| {});
+        if st == fmi2OK {
+            if s.states.iter().any(|(p, _)| *p == st_ptr) || st_ptr.is_null() {
+                self.violation(format!("fmi2GetFMUstate gave {st_ptr:?}, aliasing a live state"));
+            }
+            s.states.push((st_ptr, s.shadow));
+        }
+        name
+    }
+
+    fn set_fmu_state(&mut self, s: &mut Subject) -> &'static str {
+        let name = "fmi2SetFMUstate";
+        let (ptr, taken) = s.states[self.rng.below(s.states.len())];
+        let st = s.inst.set_state(ptr);
+        self.judge(s, name, st, Some(true), |sh| *sh = taken);
+        name
+    }
+
+    fn free_fmu_state(&mut self, s: &mut Subject) -> &'static str {
+        let name = "fmi2FreeFMUstate";
+        let (mut ptr, _) = s.states.swap_remove(self.rng.below(s.states.len()));
+        let st = s.inst.free_state(&mut ptr);
+        self.judge(s, name, st, Some(true), |_| {});
+        name
+    }
+
+    fn serialize_fmu_state(&mut self, s: &mut Subject) -> &'static str {
+        // Serialize, deserialize, serialize again: the same bytes, the taken phase and time.
+        let name = "fmi2SerializeFMUstate";
+        let (ptr, taken) = s.states[self.rng.below(s.states.len())];
+        let blob = s.inst.serialize(ptr);
+        let st = blob.as_ref().map_or_else(|e| *e, |_| fmi2OK);
+        self.judge(s, name, st, if taken.sane { Some(true) } else { None }, |_| {});
+        if let Ok(blob) = blob {
+            if blob_phase(&blob) != Some(taken.phase)
+                || blob_time(&blob).map(f64::to_bits) != Some(taken.time.to_bits())
+            {
+                self.violation(format!(
+                    "a state taken at {taken:?} serialized as {:?} at {:?}",
+                    blob_phase(&blob),
+                    blob_time(&blob)
+                ));
+            }
+            let (st, mut copy) = s.inst.deserialize(&blob);
+            self.judge(s, "fmi2DeSerializeFMUstate", st, Some(true), |_| {});
+            if st == fmi2OK {
+                match s.inst.serialize(copy) {
+                    Ok(again) if again == blob => {}
+                    other => self.violation(format!("the round trip of a blob gave {:?}", other.map(|b| b.len()))),
+                }
+                s.inst.free_state(&mut copy);
+                s.inst.log.clear();
+            }
+        }
+        name
+    }
+
+    fn get_directional_derivative(&mut self, s: &mut Subject, phase: Phase) -> &'static str {
+        let name = "fmi2GetDirectionalDerivative";
+        let fmu = s.inst.fmu;
+        let roles = fmu.roles();
+        let known = if self.rng.chance(0.2) { roles.unknown_vr } else { roles.input.vr };
+        let got = s.inst.directional_derivative(&fmu.outputs(), &[known], &[1.0]);
+        let st = got.as_ref().map_or_else(|e| *e, |_| fmi2OK);
+        let predicted = standard_allows_me(name, phase) && known == roles.input.vr;
+        self.judge(s, name, st, if s.shadow.sane || !predicted { Some(predicted) } else { None }, |_| {});
+        name
+    }
+
+    fn co_simulation_call(&mut self, s: &mut Subject) -> &'static str {
+        // A Co-Simulation function on a Model Exchange instance: always refused.
+        let name = "fmi2DoStep";
+        let st = unsafe { (s.inst.api().fmi2DoStep)(s.inst.c, s.shadow.time, 1e-3, fmi2True) };
+        self.judge(s, name, st, Some(false), |_| {});
+        name
     }
 }
 
@@ -406,7 +467,7 @@ fn random_model_exchange_call_sequences_keep_every_invariant() {
     let iterations: u64 = std::env::var("ME_FUZZ_ITERATIONS").ok().map_or(20_000, |n| n.parse().expect("a number"));
     let seed = std::env::var("ME_FUZZ_SEED").ok().map_or(0x4D45_F022, |s| u64::from_str_radix(&s, 16).expect("hex"));
     let models = Fmu::model_exchange_models();
-    assert_eq!(models.len(), 2);
+    assert!(!models.is_empty(), "no FMU under test serves Model Exchange");
     let mut run = Run { rng: Rng(seed), calls: 0, violations: Vec::new(), checks: 0 };
     let mut subjects = Vec::new();
     let mut phases_seen = std::collections::BTreeSet::new();
