@@ -24,7 +24,7 @@ pub struct Fmu {
     /// `DefaultExperiment stepSize`.
     pub step_size: f64,
     pub api: Api,
-    /// The Model Exchange functions, if the binary exports them (the plants; not the controllers).
+    /// The Model Exchange functions, if the binary exports them (those that declare <ModelExchange>).
     pub me: Option<MeApi>,
     /// Continuous states: the number of variables with a `derivative=` attribute.
     pub nx: usize,

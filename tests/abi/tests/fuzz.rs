@@ -1,5 +1,5 @@
 //! A property-based random driver of the C ABI: seeded random call sequences with random
-//! arguments against the four FMU libraries in this process, every instance shadowed by a model
+//! arguments against every registered FMU library in this process, every instance shadowed by a model
 //! of what the standard and the framework's documented design make it answer.
 //!
 //! Arguments: value references known, unknown and of the wrong type; values including NaN,
@@ -1431,7 +1431,7 @@ fn seed() -> u64 {
     })
 }
 
-/// The bounded run of the suite: 20 000 calls across the four FMUs.
+/// The bounded run of the suite: 20 000 calls across every registered FMU.
 #[test]
 fn random_call_sequences_keep_every_invariant() {
     let (f, elapsed) = fuzz(seed(), 20_000);

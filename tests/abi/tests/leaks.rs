@@ -64,9 +64,9 @@ fn three_hundred_cycles_per_model_leak_nothing_under_valgrind() {
     assert!(output.status.success(), "valgrind or the program failed ({}):\n{stdout}\n{report}", output.status);
     assert_eq!((lost, errors), (0, 0), "{report}");
     assert!(stdout.contains("allocateMemory calls: 0, freeMemory calls: 0"), "{stdout}");
-    // The Model Exchange cycles ran too, for every model that serves it (the two plants).
+    // The Model Exchange cycles ran too, for every model that serves it (the plants).
     for fmu in Fmu::model_exchange_models() {
         assert!(stdout.contains(&format!("{}: 300 Model Exchange cycles", fmu.model)), "{stdout}");
     }
-    assert_eq!(Fmu::model_exchange_models().len(), 2, "the two plants serve Model Exchange");
+    assert!(!Fmu::model_exchange_models().is_empty(), "no FMU serves Model Exchange");
 }

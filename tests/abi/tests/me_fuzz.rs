@@ -1,6 +1,6 @@
 //! The shadow-model random driver for Model Exchange (fuzz.rs drives Co-Simulation and frees
 //! every ME instance it makes at once): seeded random ME call sequences on up to four ME
-//! instances of the two plants, each shadowed by what FMI 2.0.4 §3.2.3 (`standard_allows_me`)
+//! instances of the FMUs that serve it (the plants), each shadowed by what FMI 2.0.4 §3.2.3 (`standard_allows_me`)
 //! and the framework's documented design make it answer.
 //!
 //! Invariants: no crash; every status is fmi2OK or fmi2Error and the one the shadow predicts

@@ -1,4 +1,4 @@
-//! The Model Exchange misuse matrix, for every FMU that serves Model Exchange (the two plants).
+//! The Model Exchange misuse matrix, for every FMU that serves Model Exchange (today the plants).
 //!
 //! 1. The state axis: every exported function (the common ones, the Co-Simulation ones and the
 //!    Model Exchange ones) called with valid arguments in every state a Model Exchange instance
