@@ -4,6 +4,39 @@
 use fmu_framework::ffi::*;
 
 use crate::fmu::Fmu;
+use crate::instance::Instance;
+
+/// Debug logging on every 10th cycle, setupExperiment, initialization with the inputs of cycle `k`.
+fn initialize(inst: &Instance, k: usize) {
+    if k % 10 == 0 {
+        inst.ok(inst.set_debug_logging(true, &[]), "fmi2SetDebugLogging");
+    }
+    inst.ok(inst.setup_experiment(Some(1e-8), 0.0, None), "fmi2SetupExperiment");
+    inst.ok(inst.enter_initialization_mode(), "fmi2EnterInitializationMode");
+    inst.drive(k);
+    inst.ok(inst.exit_initialization_mode(), "fmi2ExitInitializationMode");
+}
+
+/// An FMU state taken, serialized, deserialized into a second one and set; both freed.
+fn state_round_trip(inst: &Instance) {
+    let mut state = inst.get_state();
+    let blob = inst.serialize(state).expect("fmi2SerializeFMUstate");
+    let (status, mut copy) = inst.deserialize(&blob);
+    inst.ok(status, "fmi2DeSerializeFMUstate");
+    inst.ok(inst.set_state(copy), "fmi2SetFMUstate");
+    inst.ok(inst.free_state(&mut state), "fmi2FreeFMUstate");
+    inst.ok(inst.free_state(&mut copy), "fmi2FreeFMUstate");
+}
+
+/// fmi2Reset, a second initialization without inputs, fmi2Terminate, free.
+fn reset_and_terminate(inst: Instance) {
+    inst.ok(inst.reset(), "fmi2Reset");
+    inst.ok(inst.setup_experiment(None, 0.0, None), "fmi2SetupExperiment");
+    inst.ok(inst.enter_initialization_mode(), "fmi2EnterInitializationMode");
+    inst.ok(inst.exit_initialization_mode(), "fmi2ExitInitializationMode");
+    inst.ok(inst.terminate(), "fmi2Terminate");
+    inst.free();
+}
 
 /// One life of an instance with everything that allocates in the FMU: fmi2Instantiate (with
 /// counting memory callbacks), setupExperiment, initialization with the inputs set, a step,
@@ -12,29 +45,12 @@ use crate::fmu::Fmu;
 /// `k` varies the inputs. Panics on any unexpected answer.
 pub fn leak_cycle(fmu: &'static Fmu, k: usize) {
     let inst = fmu.instantiate_counting(&format!("cycle {k}"));
-    if k % 10 == 0 {
-        inst.ok(inst.set_debug_logging(true, &[]), "fmi2SetDebugLogging");
-    }
-    inst.ok(inst.setup_experiment(Some(1e-8), 0.0, None), "fmi2SetupExperiment");
-    inst.ok(inst.enter_initialization_mode(), "fmi2EnterInitializationMode");
-    inst.drive(k);
-    inst.ok(inst.exit_initialization_mode(), "fmi2ExitInitializationMode");
+    initialize(&inst, k);
     inst.ok(inst.do_step(0.0, fmu.step_size), "fmi2DoStep");
     assert!(inst.outputs().iter().all(|y| y.is_finite()));
-    let mut state = inst.get_state();
-    let blob = inst.serialize(state).expect("fmi2SerializeFMUstate");
-    let (status, mut copy) = inst.deserialize(&blob);
-    inst.ok(status, "fmi2DeSerializeFMUstate");
-    inst.ok(inst.set_state(copy), "fmi2SetFMUstate");
-    inst.ok(inst.free_state(&mut state), "fmi2FreeFMUstate");
-    inst.ok(inst.free_state(&mut copy), "fmi2FreeFMUstate");
+    state_round_trip(&inst);
     assert_eq!(inst.set_real(&[fmu.roles().unknown_vr], &[0.0]), fmi2Error, "an unknown vr");
-    inst.ok(inst.reset(), "fmi2Reset");
-    inst.ok(inst.setup_experiment(None, 0.0, None), "fmi2SetupExperiment");
-    inst.ok(inst.enter_initialization_mode(), "fmi2EnterInitializationMode");
-    inst.ok(inst.exit_initialization_mode(), "fmi2ExitInitializationMode");
-    inst.ok(inst.terminate(), "fmi2Terminate");
-    inst.free();
+    reset_and_terminate(inst);
 }
 
 /// One Model Exchange life of an instance with everything that allocates: fmi2Instantiate
@@ -44,13 +60,7 @@ pub fn leak_cycle(fmu: &'static Fmu, k: usize) {
 /// and set, both freed, an error message, event mode again, reset, terminate, free.
 pub fn leak_cycle_me(fmu: &'static Fmu, k: usize) {
     let inst = fmu.instantiate_me_counting(&format!("ME cycle {k}"));
-    if k % 10 == 0 {
-        inst.ok(inst.set_debug_logging(true, &[]), "fmi2SetDebugLogging");
-    }
-    inst.ok(inst.setup_experiment(Some(1e-8), 0.0, None), "fmi2SetupExperiment");
-    inst.ok(inst.enter_initialization_mode(), "fmi2EnterInitializationMode");
-    inst.drive(k);
-    inst.ok(inst.exit_initialization_mode(), "fmi2ExitInitializationMode");
+    initialize(&inst, k);
     inst.ok(inst.new_discrete_states().0, "fmi2NewDiscreteStates");
     inst.ok(inst.enter_continuous_time_mode(), "fmi2EnterContinuousTimeMode");
     let h = fmu.step_size;
@@ -65,19 +75,8 @@ pub fn leak_cycle_me(fmu: &'static Fmu, k: usize) {
     inst.nominals().expect("fmi2GetNominalsOfContinuousStates");
     let input = fmu.roles().input.vr;
     inst.directional_derivative(&fmu.outputs(), &[input], &[1.0]).expect("fmi2GetDirectionalDerivative");
-    let mut state = inst.get_state();
-    let blob = inst.serialize(state).expect("fmi2SerializeFMUstate");
-    let (status, mut copy) = inst.deserialize(&blob);
-    inst.ok(status, "fmi2DeSerializeFMUstate");
-    inst.ok(inst.set_state(copy), "fmi2SetFMUstate");
-    inst.ok(inst.free_state(&mut state), "fmi2FreeFMUstate");
-    inst.ok(inst.free_state(&mut copy), "fmi2FreeFMUstate");
+    state_round_trip(&inst);
     inst.ok(inst.enter_event_mode(), "fmi2EnterEventMode");
     assert_eq!(inst.set_states(&x), fmi2Error, "fmi2SetContinuousStates in event mode");
-    inst.ok(inst.reset(), "fmi2Reset");
-    inst.ok(inst.setup_experiment(None, 0.0, None), "fmi2SetupExperiment");
-    inst.ok(inst.enter_initialization_mode(), "fmi2EnterInitializationMode");
-    inst.ok(inst.exit_initialization_mode(), "fmi2ExitInitializationMode");
-    inst.ok(inst.terminate(), "fmi2Terminate");
-    inst.free();
+    reset_and_terminate(inst);
 }

@@ -19,4 +19,5 @@ pub mod locate;
 pub mod log;
 pub mod model_exchange;
 pub mod prelude;
+pub mod rng;
 pub mod standard;

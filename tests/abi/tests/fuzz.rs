@@ -46,38 +46,20 @@ use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use abi_tests::prelude::*;
+use abi_tests::rng::Rng;
 use fmu_framework::ffi::*;
 use fmu_framework::state_blob::crc32;
 use Phase::*;
 
-// ---- a deterministic PRNG -------------------------------------------------------------------
+// ---- the values it draws ------------------------------------------------------------------
 
-/// SplitMix64 (Steele, Lea, Flood 2014): tiny, fast, and good enough to pick arguments.
-struct Rng(u64);
+/// The fuzzer's distributions of values and step sizes.
+trait Draw {
+    fn real(&mut self) -> f64;
+    fn step(&mut self, default: f64, huge: bool) -> f64;
+}
 
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n.max(1) as u64) as usize
-    }
-    fn percent(&mut self, p: u64) -> bool {
-        self.next() % 100 < p
-    }
-    fn pick<'a, T>(&mut self, items: &'a [T]) -> &'a T {
-        &items[self.below(items.len())]
-    }
-    fn unit(&mut self) -> f64 {
-        (self.next() >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn uniform(&mut self, a: f64, b: f64) -> f64 {
-        a + (b - a) * self.unit()
-    }
+impl Draw for Rng {
     /// A value from everywhere on the real line, with the corner cases often.
     fn real(&mut self) -> f64 {
         let sign = if self.percent(50) { 1.0 } else { -1.0 };
@@ -1032,7 +1014,7 @@ impl Fuzzer {
         let fmu = self.slots[i].fmu;
         let api = &fmu.api;
         let c = self.slots[i].c;
-        let kind = if self.rng.percent(95) { *self.rng.pick(&KINDS) } else { self.rng.next() as u32 | 4 };
+        let kind = if self.rng.percent(95) { *self.rng.pick(&KINDS) } else { self.rng.next_u64() as u32 | 4 };
         let k = self.rng.below(5);
         let function = [
             "fmi2GetStatus",
@@ -1295,15 +1277,15 @@ impl Fuzzer {
             7 => bytes.truncate(self.rng.below(bytes.len())),
             8 => {
                 if self.rng.percent(50) {
-                    bytes.push(self.rng.next() as u8);
+                    bytes.push(self.rng.next_u64() as u8);
                 } else {
-                    bytes = (0..self.rng.below(600)).map(|_| self.rng.next() as u8).collect();
+                    bytes = (0..self.rng.below(600)).map(|_| self.rng.next_u64() as u8).collect();
                 }
             }
             _ => {
                 // Altered content behind a valid checksum: only the content checks stand guard.
                 let at = 12 + self.rng.below(bytes.len().saturating_sub(16).max(1));
-                bytes[at] = self.rng.next() as u8;
+                bytes[at] = self.rng.next_u64() as u8;
                 let body = bytes.len() - 4;
                 let crc = crc32(&bytes[..body]);
                 bytes[body..].copy_from_slice(&crc.to_le_bytes());

@@ -429,12 +429,10 @@ macro_rules! assert_exported {
 
 const PARAMETERS: [(&str, f64); 3] = [("C", 0.001), ("theta_m_start", 0.1), ("m_link", 0.2)];
 
+/// A Co-Simulation-only FMU (a controller) exports no Model Exchange function; one that
+/// declares <ModelExchange> (a plant) exports them all.
 #[test]
-fn the_library_works_through_bindings_generated_from_the_headers() {
-    let _ = log::set_logger(&CAPTURE);
-    log::set_max_level(log::LevelFilter::Trace);
-    // A Co-Simulation-only FMU (the controller) exports no Model Exchange function; the plant,
-    // which serves both interfaces, exports them all.
+fn model_exchange_functions_are_exported_exactly_by_the_fmus_that_serve_it() {
     let model_exchange_exports = |path: &std::path::Path| {
         // SAFETY: an FMU library; the bindings type each symbol as the header declares it.
         let b = unsafe { sys::Fmi2Binding::new(path) }.expect("load with fmi-sys");
@@ -451,8 +449,7 @@ fn the_library_works_through_bindings_generated_from_the_headers() {
             b.fmi2GetNominalsOfContinuousStates.is_ok(),
         ]
     };
-    // Every FMU exports the Model Exchange functions exactly if its description declares
-    // <ModelExchange>; the registry has FMUs of both kinds, so neither case goes unchecked.
+    // The registry has FMUs of both kinds, so neither case goes unchecked.
     let mut kinds = [false; 2];
     for model in models() {
         let fmu = Fmu::load(model);
@@ -466,22 +463,16 @@ fn the_library_works_through_bindings_generated_from_the_headers() {
         }
     }
     assert_eq!(kinds, [true; 2], "the registry has no FMU of one kind (Co-Simulation only, Model Exchange)");
+}
+
+#[test]
+fn the_library_works_through_bindings_generated_from_the_headers() {
+    let _ = log::set_logger(&CAPTURE);
+    log::set_max_level(log::LevelFilter::Trace);
     let fmu = Fmu::load(PLANT);
     // SAFETY: an FMU library; the bindings type each symbol as the header declares it.
     let b = unsafe { sys::Fmi2Binding::new(&fmu.path) }.expect("load with fmi-sys");
     with_functions!(assert_exported, b);
-    let _model_exchange_only = [
-        b.fmi2EnterEventMode.is_ok(),
-        b.fmi2NewDiscreteStates.is_ok(),
-        b.fmi2EnterContinuousTimeMode.is_ok(),
-        b.fmi2CompletedIntegratorStep.is_ok(),
-        b.fmi2SetTime.is_ok(),
-        b.fmi2SetContinuousStates.is_ok(),
-        b.fmi2GetDerivatives.is_ok(),
-        b.fmi2GetEventIndicators.is_ok(),
-        b.fmi2GetContinuousStates.is_ok(),
-        b.fmi2GetNominalsOfContinuousStates.is_ok(),
-    ];
 
     let name = "through-fmi-sys";
     let callbacks = sys::fmi2CallbackFunctions {

@@ -17,29 +17,16 @@
 use std::ptr::null_mut;
 
 use abi_tests::prelude::*;
+use abi_tests::rng::Rng;
 use fmu_framework::ffi::*;
 use Phase::*;
 
-/// SplitMix64.
-struct Rng(u64);
+/// The driver's distribution of values.
+trait Draw {
+    fn value(&mut self) -> f64;
+}
 
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n as u64) as usize
-    }
-    fn chance(&mut self, p: f64) -> bool {
-        (self.next() >> 11) as f64 / (1u64 << 53) as f64 <= p
-    }
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * ((self.next() >> 11) as f64 / (1u64 << 53) as f64)
-    }
+impl Draw for Rng {
     /// A value: mostly small, sometimes NaN, ±Inf or large.
     fn value(&mut self) -> f64 {
         match self.below(20) {
