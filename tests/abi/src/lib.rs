@@ -21,3 +21,4 @@ pub mod model_exchange;
 pub mod prelude;
 pub mod rng;
 pub mod standard;
+pub mod state_axis;

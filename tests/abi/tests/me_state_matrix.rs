@@ -5,12 +5,12 @@
 //!    can reach (instantiated, initialization mode, event mode, continuous-time mode,
 //!    terminated, error; each reached by a real call sequence). The expected answer comes from
 //!    FMI 2.0.4 §3.2.3 as transcribed independently in `abi_tests::standard`
-//!    (`standard_allows_me`, `standard_may_set_me`); the cells are built and run by
-//!    `abi_tests::cells`, shared with the Co-Simulation matrix: fmi2OK where allowed (and the
-//!    state the standard's transition gives), else fmi2Error with a logStatusError message naming the function and
-//!    the state (or the variable, or "Model Exchange" for a Co-Simulation function), the
-//!    instance then in the error state and otherwise unchanged (read back from a serialized
-//!    FMU state).
+//!    (`standard_allows_me`, `standard_may_set_me`); the rows are `abi_tests::state_axis`'s and
+//!    the cells are run by `abi_tests::cells`, both shared with the Co-Simulation matrix:
+//!    fmi2OK where allowed (and the state the standard's transition gives), else fmi2Error
+//!    with a logStatusError message naming the function and the state (or the variable, or
+//!    "Model Exchange" for a Co-Simulation function), the instance then in the error state and
+//!    otherwise unchanged (read back from a serialized FMU state).
 //! 2. The argument axis of the Model Exchange functions: NULL arrays with n > 0, wrong nx and
 //!    nz, NaN/Inf states and time, NULL result pointers, unknown and illegal knowns and
 //!    unknowns in fmi2GetDirectionalDerivative, NULL component.
@@ -24,6 +24,7 @@
 use std::ptr::{null, null_mut};
 
 use abi_tests::cells::{self, call, case, Call, Case, Cell, Expect, Interface};
+use abi_tests::state_axis;
 
 use abi_tests::prelude::*;
 use fmu_framework::ffi::*;
@@ -358,10 +359,10 @@ fn matrix() -> &'static Matrix {
             let model = fmu.model.as_str();
             assert!(fmu.nx > 0, "{model} serves Model Exchange without continuous states");
             let roles = fmu.roles();
-            let state = cells::state_axis(fmu, ME, &roles);
-            cells::assert_every_function_has_a_row(model, Api::NAMES, &state);
-            cells::assert_every_function_has_a_row(model, MeApi::NAMES, &state);
-            let (rows, phases) = (cells::expected_rows(ME), Phase::MODEL_EXCHANGE.len());
+            let state = state_axis::state_axis(fmu, ME, &roles);
+            state_axis::assert_every_function_has_a_row(model, Api::NAMES, &state);
+            state_axis::assert_every_function_has_a_row(model, MeApi::NAMES, &state);
+            let (rows, phases) = (state_axis::expected_rows(ME), Phase::MODEL_EXCHANGE.len());
             assert_eq!(state.len(), rows * phases, "{model}: state cells ({rows} rows x {phases} states)");
             let mut arguments = Vec::new();
             for (axis, make, expected) in ARGUMENT_AXES {

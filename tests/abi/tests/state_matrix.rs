@@ -16,8 +16,8 @@
 //!
 //! Nothing here names a model or a variable: the roles (an input, an output, a tunable and a
 //! fixed parameter, an enumeration) come from each model description, and so do the expected
-//! cell counts ([`ARGUMENT_AXES`]). The cells are built and run by `abi_tests::cells`, shared
-//! with the Model Exchange matrix. Every failing cell is collected, so one run lists every
+//! cell counts ([`ARGUMENT_AXES`]). The state axis is `abi_tests::state_axis`'s and the cells
+//! are run by `abi_tests::cells`, both shared with the Model Exchange matrix. Every failing cell is collected, so one run lists every
 //! defect.
 
 #![allow(non_upper_case_globals)] // the standard's constant names, used in patterns
@@ -27,6 +27,7 @@ use std::ptr::{null, null_mut};
 
 use abi_tests::cells::{self, call, case, Call, Case, Cell, Expect, Interface};
 use abi_tests::prelude::*;
+use abi_tests::state_axis;
 use fmu_framework::ffi::*;
 use Phase::*;
 
@@ -203,7 +204,7 @@ fn instantiate_call(
 fn null_component(_fmu: &'static Fmu, roles: &Roles) -> Vec<Case> {
     let mut cases = Vec::new();
     let mut seen = Vec::new();
-    for row in cells::rows(CS, roles) {
+    for row in state_axis::rows(CS, roles) {
         if seen.contains(&row.function)
             || matches!(row.function, "fmi2GetTypesPlatform" | "fmi2GetVersion" | "fmi2Instantiate")
         {
@@ -898,7 +899,7 @@ const ARGUMENT_AXES: [Axis; 14] = [
     ("doStep", do_step, |_, _| 13),
     ("other pointers", pointers, |_, _| 13),
     // Value NULL and kind 99 for each status function.
-    ("status", status, |_, _| 2 * cells::STATUS_FUNCTIONS),
+    ("status", status, |_, _| 2 * state_axis::STATUS_FUNCTIONS),
     ("not provided", not_provided, |_, _| 3),
     ("log categories", log_categories, |_, _| 2),
     // Three kinds of stranger for each of the five state functions that take one.
@@ -920,9 +921,9 @@ fn matrix() -> &'static (usize, Vec<String>, Vec<String>) {
         for model in models() {
             let fmu = Fmu::load(model);
             let roles = fmu.roles();
-            let state = cells::state_axis(fmu, CS, &roles);
-            cells::assert_every_function_has_a_row(model, Api::NAMES, &state);
-            let expected_state = cells::expected_rows(CS) * Phase::CO_SIMULATION.len();
+            let state = state_axis::state_axis(fmu, CS, &roles);
+            state_axis::assert_every_function_has_a_row(model, Api::NAMES, &state);
+            let expected_state = state_axis::expected_rows(CS) * Phase::CO_SIMULATION.len();
             assert_eq!(state.len(), expected_state, "{model}: state cells");
             let mut arguments = Vec::new();
             for (axis, make, expected) in ARGUMENT_AXES {
