@@ -2,7 +2,7 @@
 //!
 //! A fuzz input is read as a sequence of operations (the format is in [`Input`] and [`op`]) over
 //! up to four instances of two FMUs at once, loaded from their shared libraries as an importer
-//! loads them (the ABI tests' harness, `tests/abi/tests/common`, with `FMU_LIB_DIR`). Every
+//! loads them (the ABI tests' harness, the `abi-tests` library, with `FMU_LIB_DIR`). Every
 //! exported FMI 2.0 function is reachable, with arbitrary value references and values (NaN, ±Inf,
 //! huge, subnormal), arbitrary steps, and components that are not this FMU's live instance: the
 //! other FMU's instance, NULL, an FMU state, a readable buffer (zeroed or holding the old
@@ -35,9 +35,7 @@
 
 #![allow(non_upper_case_globals)] // the standard's constant names
 
-#[path = "../../tests/abi/tests/common/mod.rs"]
-#[allow(clippy::all, unused_imports)]
-mod common;
+use abi_tests::prelude as common;
 
 use std::collections::HashSet;
 use std::ffi::{c_char, c_void, CStr, CString};
