@@ -15,6 +15,7 @@ pub const CONTROLLER: &str = "FlexibleJointController";
 pub const ARM2: &str = "FlexibleJointArm2";
 pub const ARM2_CONTROLLER: &str = "FlexibleJointArm2Controller";
 
+/// The workspace this crate is part of (discovery and builds happen there).
 pub fn workspace_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..").canonicalize().expect("workspace root")
 }
@@ -26,6 +27,7 @@ fn target_dir() -> PathBuf {
     }
 }
 
+/// `libX.so` on Linux: the file name of the shared library of model `X`.
 pub fn library_file_name(model: &str) -> String {
     format!("{}{model}{}", env::consts::DLL_PREFIX, env::consts::DLL_SUFFIX)
 }
@@ -45,7 +47,7 @@ pub fn registry() -> &'static [FmuCrate] {
 
 /// The model identifiers of the FMUs under test: every registered FMU, or those named in
 /// `$ABI_MODELS` (comma-separated, each of them registered) to test a few, as the proof that a
-/// new FMU folder is enough does (`scripts/fifth-fmu.sh`).
+/// new FMU folder is enough does (`tests/fifth_fmu.rs`).
 pub fn models() -> Vec<&'static str> {
     let all = registry().iter().map(|f| f.identifier.as_str());
     match env::var("ABI_MODELS") {

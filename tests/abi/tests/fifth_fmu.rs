@@ -13,8 +13,9 @@
 //! and every file of the copy outside `fmus/probe/` is byte-identical to the workspace's, but
 //! for the `[[package]]` entry cargo itself adds to Cargo.lock.
 //!
-//! Slow (a build of the copy; it shares `target/fifth-fmu/` between runs, so the framework and
-//! the dependencies are built once): `#[ignore]`d, and run by scripts/test.sh as
+//! Slow the first time (a build of the copy: about 2.5 min on the project's 2-core machine;
+//! then about 5 s, as the copy in `target/fifth-fmu-src/` and its `target/fifth-fmu/` are kept
+//! between runs and only what changed is rebuilt): `#[ignore]`d, and run by scripts/test.sh as
 //! `cargo test -p abi-tests --test fifth_fmu -- --ignored`.
 
 use std::fs;
@@ -116,19 +117,42 @@ fn sources(root: &Path) -> Vec<PathBuf> {
     files
 }
 
-/// Copies `files` from `root` into a fresh `copy`, keeping their modification times, so that
-/// cargo finds the copy's earlier build artifacts up to date.
-fn copy_tree(root: &Path, files: &[PathBuf], copy: &Path) {
-    if copy.exists() {
-        fs::remove_dir_all(copy).expect("removing the old copy");
+/// Makes `copy` hold exactly `files` of `root`: a file whose bytes are already there is left
+/// alone (so cargo finds the copy's earlier artifacts up to date), a changed or new one is
+/// written (so its modification time is now, and cargo rebuilds what uses it), and anything
+/// else (the last run's probe, dist/) is deleted. Returns the bytes copied: what the copy is
+/// compared with at the end, whatever happens to the workspace meanwhile.
+fn sync_tree(root: &Path, files: &[PathBuf], copy: &Path) -> Vec<Vec<u8>> {
+    /// Deletes what `keep` does not hold below `dir`, then `dir` itself if that emptied it (an
+    /// empty folder under fmus/ would be a workspace member without a manifest).
+    fn prune(dir: &Path, keep: &dyn Fn(&Path) -> bool) {
+        for entry in fs::read_dir(dir).into_iter().flatten().flatten() {
+            let path = entry.path();
+            if entry.file_type().is_ok_and(|t| t.is_dir()) {
+                prune(&path, keep);
+            } else if !keep(&path) {
+                fs::remove_file(&path).unwrap_or_else(|e| panic!("removing {}: {e}", path.display()));
+            }
+        }
+        if fs::read_dir(dir).is_ok_and(|mut d| d.next().is_none()) {
+            let _ = fs::remove_dir(dir);
+        }
     }
-    for f in files {
-        let (from, to) = (root.join(f), copy.join(f));
-        fs::create_dir_all(to.parent().unwrap()).unwrap();
-        fs::copy(&from, &to).unwrap_or_else(|e| panic!("copying {}: {e}", f.display()));
-        let modified = fs::metadata(&from).and_then(|m| m.modified()).unwrap();
-        fs::File::options().write(true).open(&to).and_then(|file| file.set_modified(modified)).unwrap();
-    }
+    let wanted: std::collections::HashSet<PathBuf> = files.iter().map(|f| copy.join(f)).collect();
+    prune(copy, &|path| wanted.contains(path));
+    files
+        .iter()
+        .map(|f| {
+            let (from, to) = (root.join(f), copy.join(f));
+            let bytes = fs::read(&from).unwrap_or_else(|e| panic!("reading {}: {e}", f.display()));
+            if fs::read(&to).ok().as_ref() != Some(&bytes) {
+                fs::create_dir_all(to.parent().unwrap()).unwrap();
+                fs::write(&to, &bytes).unwrap();
+                fs::set_permissions(&to, fs::metadata(&from).unwrap().permissions()).unwrap();
+            }
+            bytes
+        })
+        .collect()
 }
 
 /// Runs cargo in the copy with its own target directory; panics with the output on failure.
@@ -160,9 +184,10 @@ fn a_new_fmu_is_one_folder() {
     let root = workspace_root();
     let (copy, target) = scratch();
     let files = sources(&root);
-    copy_tree(&root, &files, &copy);
+    let originals = sync_tree(&root, &files, &copy);
+    assert!(!root.join("fmus/probe").exists(), "the workspace already has fmus/probe");
     let probe = copy.join("fmus/probe");
-    assert!(!probe.exists(), "the workspace already has fmus/probe");
+    assert!(!probe.exists(), "the last run's probe was not removed");
     fs::create_dir_all(probe.join("src")).unwrap();
     fs::write(probe.join("Cargo.toml"), MANIFEST).unwrap();
     fs::write(probe.join("src/lib.rs"), LIB).unwrap();
@@ -205,8 +230,8 @@ fn a_new_fmu_is_one_folder() {
     assert!(matrix.contains("misuse matrix: ") && matrix.contains(", 0 failing"), "{matrix}");
 
     // Nothing else was edited.
-    for f in &files {
-        let (ours, theirs) = (fs::read(root.join(f)).unwrap(), fs::read(copy.join(f)).unwrap());
+    for (f, ours) in files.iter().zip(originals) {
+        let theirs = fs::read(copy.join(f)).unwrap();
         if f == Path::new("Cargo.lock") {
             let (ours, theirs) = (String::from_utf8(ours).unwrap(), String::from_utf8(theirs).unwrap());
             assert_eq!(without_package(&theirs, "fmu-probe"), ours, "Cargo.lock changed beyond the probe's entry");

@@ -212,13 +212,13 @@ fn null_component(_fmu: &'static Fmu, roles: &Roles) -> Vec<Case> {
         }
         seen.push(row.function);
         let expect = if row.frees { Expect::Returned } else { Expect::Refused };
-        let mut c =
-            case(row.function, StepComplete, format!("{} with a NULL component", row.function), expect, row.call)
-                .words(&["the component is NULL"]);
-        c.null_component = true;
-        cases.push(c);
+        let label = format!("{} with a NULL component", row.function);
+        cases.push(
+            case(row.function, StepComplete, label, expect, row.call)
+                .words(&["the component is NULL"])
+                .with_null_component(),
+        );
     }
-
     cases
 }
 
@@ -296,7 +296,6 @@ fn value_arrays(_fmu: &'static Fmu, roles: &Roles) -> Vec<Case> {
         )
         .words(&["unknown value reference"]),
     );
-
     cases
 }
 
@@ -333,7 +332,6 @@ fn wrong_accessor(_fmu: &'static Fmu, roles: &Roles) -> Vec<Case> {
             .words(&["unknown value reference"]),
         );
     }
-
     cases
 }
 
@@ -403,7 +401,6 @@ fn setup_experiment(_fmu: &'static Fmu, _roles: &Roles) -> Vec<Case> {
 fn causality_and_variability(fmu: &'static Fmu, roles: &Roles) -> Vec<Case> {
     let mut cases = Vec::new();
     let r = *roles;
-    // Causality and variability.
     if let Some(v) = r.fixed {
         cases.push(
             case(
@@ -473,7 +470,6 @@ fn causality_and_variability(fmu: &'static Fmu, roles: &Roles) -> Vec<Case> {
             );
         }
     }
-
     cases
 }
 
@@ -543,7 +539,6 @@ fn do_step(_fmu: &'static Fmu, _roles: &Roles) -> Vec<Case> {
         )
         .after(Some(StepComplete)),
     );
-
     cases
 }
 
@@ -722,8 +717,7 @@ fn not_provided(fmu: &'static Fmu, _roles: &Roles) -> Vec<Case> {
 
 /// fmi2SetDebugLogging with an undeclared category, and with every declared one.
 fn log_categories(_fmu: &'static Fmu, _roles: &Roles) -> Vec<Case> {
-    let mut cases = Vec::new();
-    cases.push(
+    vec![
         case(
             "fmi2SetDebugLogging",
             StepComplete,
@@ -735,28 +729,24 @@ fn log_categories(_fmu: &'static Fmu, _roles: &Roles) -> Vec<Case> {
             }),
         )
         .words(&["logEverything"]),
-    );
-    cases.push(case(
-        "fmi2SetDebugLogging",
-        StepComplete,
-        "fmi2SetDebugLogging with every declared category",
-        Expect::Ok,
-        call(|cell, c| {
-            let names: Vec<CString> =
-                cell.fmu.log_categories.iter().map(|n| CString::new(n.as_str()).unwrap()).collect();
-            let pointers: Vec<fmi2String> = names.iter().map(|n| n.as_ptr()).collect();
-            unsafe { (cell.api().fmi2SetDebugLogging)(c, fmi2True, pointers.len(), pointers.as_ptr()) }
-        }),
-    ));
-
-    cases
+        case(
+            "fmi2SetDebugLogging",
+            StepComplete,
+            "fmi2SetDebugLogging with every declared category",
+            Expect::Ok,
+            call(|cell, c| {
+                let names: Vec<CString> =
+                    cell.fmu.log_categories.iter().map(|n| CString::new(n.as_str()).unwrap()).collect();
+                let pointers: Vec<fmi2String> = names.iter().map(|n| n.as_ptr()).collect();
+                unsafe { (cell.api().fmi2SetDebugLogging)(c, fmi2True, pointers.len(), pointers.as_ptr()) }
+            }),
+        ),
+    ]
 }
 
 /// FMU states that are not this instance's: freed, another instance's, another model's.
 fn strangers(_fmu: &'static Fmu, _roles: &Roles) -> Vec<Case> {
-    let mut cases = Vec::new();
-    cases.extend(stranger_cases(StepComplete));
-    cases
+    stranger_cases(StepComplete)
 }
 
 /// Blobs that are not states of this model.
@@ -799,7 +789,6 @@ fn blobs(_fmu: &'static Fmu, _roles: &Roles) -> Vec<Case> {
             .words(words),
         );
     }
-
     cases
 }
 
