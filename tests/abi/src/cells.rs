@@ -321,7 +321,7 @@ pub fn run(fmu: &'static Fmu, interface: Interface, case: &Case) -> Verdict {
     if status != expected {
         problems.push(format!("answered {}, expected {}", status_name(status), status_name(expected)));
     }
-    let naming = check_reason(case, &records, &mut problems);
+    let naming = check_reason(interface, case, &records, &mut problems);
     check_logger_arguments(&cell, case, &records, &mut problems);
     match case.after {
         None => cell.inst.release_freed(), // freed by the call
@@ -342,7 +342,7 @@ pub fn run(fmu: &'static Fmu, interface: Interface, case: &Case) -> Verdict {
 /// An error cell (or a NULL component) logs a logStatusError message with the case's words
 /// that names the function (a missing name is a naming problem, returned); any other cell
 /// logs no error.
-fn check_reason(case: &Case, records: &[LogRecord], problems: &mut Vec<String>) -> Vec<String> {
+fn check_reason(interface: Interface, case: &Case, records: &[LogRecord], problems: &mut Vec<String>) -> Vec<String> {
     let is_error = |r: &&LogRecord| r.status == fmi2Error || r.category == "logStatusError";
     let errors: Vec<&LogRecord> = records.iter().filter(is_error).collect();
     let mut naming = Vec::new();
@@ -353,8 +353,11 @@ fn check_reason(case: &Case, records: &[LogRecord], problems: &mut Vec<String>) 
                 && case.words.iter().all(|w| r.message.contains(w.as_str()))
         };
         let messages: Vec<&str> = errors.iter().map(|r| r.message.as_str()).collect();
+        // The Model Exchange matrix accepts any explaining message that names the function; the
+        // Co-Simulation one requires the first explaining message to name it.
         let names = |r: &&&LogRecord| r.message.contains(case.function);
-        match errors.iter().find(|r| explains(r) && names(r)).or_else(|| errors.iter().find(|r| explains(r))) {
+        let named = errors.iter().find(|r| explains(r) && names(r)).filter(|_| interface.strict_refusals());
+        match named.or_else(|| errors.iter().find(|r| explains(r))) {
             None => problems.push(format!("no logStatusError message with {:?}; logged: {messages:?}", case.words)),
             Some(r) if !r.message.contains(case.function) => {
                 naming.push(format!("{:?} does not name {}", r.message, case.function))
