@@ -1,11 +1,10 @@
-//! Finding the workspace's FMUs (from the registry) and their shared libraries, building a
-//! library when it is missing or older than its sources.
+//! Finding the workspace's FMUs (from the registry) and their shared libraries, built by cargo
+//! on first use in each process.
 
 use std::env;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;
-use std::time::SystemTime;
 
 use fmu_registry::{FmuCrate, Kind};
 
@@ -91,34 +90,13 @@ pub fn closed_loops() -> Vec<(&'static str, &'static str)> {
         .collect()
 }
 
-fn newest_source(dirs: &[PathBuf]) -> SystemTime {
-    fn walk(path: &Path, newest: &mut SystemTime) {
-        let Ok(meta) = std::fs::metadata(path) else { return };
-        if meta.is_dir() {
-            for entry in std::fs::read_dir(path).into_iter().flatten().flatten() {
-                walk(&entry.path(), newest);
-            }
-        } else if path.extension().is_some_and(|e| e == "rs" || e == "toml") {
-            *newest = (*newest).max(meta.modified().unwrap_or(SystemTime::UNIX_EPOCH));
-        }
-    }
-    let mut newest = SystemTime::UNIX_EPOCH;
-    for dir in dirs {
-        walk(&dir.join("src"), &mut newest);
-        walk(&dir.join("Cargo.toml"), &mut newest);
-    }
-    newest
-}
-
-fn modified(path: &Path) -> Option<SystemTime> {
-    std::fs::metadata(path).and_then(|m| m.modified()).ok()
-}
-
 /// Where the library of `model` is: `$FMU_LIB_DIR` if set (used as is, never built); else
-/// `target/debug`, then `target/release` (the other way round in a release build of the tests),
-/// skipping a library older than the sources of its crate and of the framework. If none is
-/// usable, `cargo build -p <package>` (with `--release` in a release build) makes one.
-/// Call under the lock of [`Fmu::load`], so that a process builds each library at most once.
+/// `target/debug` (`target/release` in a release build of the tests, so that `cargo test
+/// --release` measures release FMUs), after `cargo build -p <package>` has brought it up to
+/// date: cargo's own freshness check, exact where comparing modification times is not (a
+/// changed dependency, a crate outside the FMU's folder), and a fraction of a second when there
+/// is nothing to do. Call under the lock of [`Fmu::load`](crate::fmu::Fmu::load), so that a
+/// process builds each library once.
 pub(crate) fn locate_or_build(model: &str) -> PathBuf {
     let file = library_file_name(model);
     if let Some(dir) = env::var_os("FMU_LIB_DIR") {
@@ -126,25 +104,16 @@ pub(crate) fn locate_or_build(model: &str) -> PathBuf {
         assert!(path.is_file(), "FMU_LIB_DIR is set, but {} does not exist", path.display());
         return path;
     }
-    let fmu = registered(model);
-    let (package, package_dir) = (&fmu.package, fmu.dir.clone());
-    // The FMU's own crate and every shared crate it may build on (framework, physics).
-    let shared = std::fs::read_dir(workspace_root().join("crates")).expect("crates/").flatten().map(|e| e.path());
-    let sources = newest_source(&std::iter::once(package_dir).chain(shared).collect::<Vec<_>>());
-    // The profile of this test build first: `cargo test --release` measures release FMUs.
-    let profiles = if cfg!(debug_assertions) { ["debug", "release"] } else { ["release", "debug"] };
-    let candidates = profiles.map(|profile| target_dir().join(profile).join(&file));
-    if let Some(path) = candidates.iter().find(|p| modified(p).is_some_and(|t| t >= sources)) {
-        return path.clone();
-    }
-    let cargo = env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
-    let mut args = vec!["build", "-p", package];
-    if profiles[0] == "release" {
+    let package = &registered(model).package;
+    let profile = if cfg!(debug_assertions) { "debug" } else { "release" };
+    let mut args = vec!["build", "--quiet", "-p", package];
+    if profile == "release" {
         args.push("--release");
     }
-    eprintln!("abi-tests: {file} is missing or older than its sources; running cargo {}", args.join(" "));
+    let cargo = env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
     let status = Command::new(cargo).args(&args).current_dir(workspace_root()).status().expect("cannot run cargo");
     assert!(status.success(), "cargo {} failed", args.join(" "));
-    assert!(candidates[0].is_file(), "cargo build -p {package} did not produce {}", candidates[0].display());
-    candidates[0].clone()
+    let path = target_dir().join(profile).join(&file);
+    assert!(path.is_file(), "cargo build -p {package} did not produce {}", path.display());
+    path
 }
