@@ -3,8 +3,6 @@
 //! FMI 2.0 standard headers (`fmi-sys`); then the built library is driven through those
 //! header-typed bindings, with fmi-sys's own printf-style C logger.
 
-mod common;
-
 use std::any::type_name;
 use std::collections::BTreeSet;
 use std::ffi::{c_char, CStr, CString};
@@ -12,7 +10,7 @@ use std::marker::PhantomData;
 use std::mem::{align_of, offset_of, size_of};
 use std::sync::Mutex;
 
-use common::{assert_bit_identical, workspace_root, Api, Fmu, PLANT};
+use abi_tests::prelude::{assert_bit_identical, models, workspace_root, Api, Fmu, PLANT};
 use fmi_sys::fmi2 as sys;
 use fmu_framework::ffi;
 
@@ -107,7 +105,7 @@ mod event_info {
 fn callback_structure_is_read_as_the_header_lays_it_out() {
     unsafe extern "C" fn step_finished(_: ffi::fmi2ComponentEnvironment, _: ffi::fmi2Status) {}
     let ours = ffi::fmi2CallbackFunctions {
-        logger: common::Log::logger(),
+        logger: abi_tests::prelude::Log::logger(),
         allocateMemory: None,
         freeMemory: None,
         stepFinished: Some(step_finished),
@@ -390,14 +388,14 @@ fn the_signature_check_catches_wrong_signatures() {
     }
 }
 
-/// Every test in this crate calls the library through `common::Api`: its function pointer
+/// Every test in this crate calls the library through `abi_tests::prelude::Api`: its function pointer
 /// types must be the header's too.
 #[test]
 fn the_test_harness_calls_with_the_header_signatures() {
     let header = header_signatures();
     for (name, ours) in harness_signatures(&Fmu::load(PLANT).api) {
         let theirs = &header.iter().find(|(n, _)| *n == name).unwrap().1;
-        assert_eq!(&ours, theirs, "common::Api::{name} vs the header's {name}TYPE");
+        assert_eq!(&ours, theirs, "abi_tests::prelude::Api::{name} vs the header's {name}TYPE");
     }
 }
 
@@ -431,12 +429,10 @@ macro_rules! assert_exported {
 
 const PARAMETERS: [(&str, f64); 3] = [("C", 0.001), ("theta_m_start", 0.1), ("m_link", 0.2)];
 
+/// A Co-Simulation-only FMU (a controller) exports no Model Exchange function; one that
+/// declares <ModelExchange> (a plant) exports them all.
 #[test]
-fn the_library_works_through_bindings_generated_from_the_headers() {
-    let _ = log::set_logger(&CAPTURE);
-    log::set_max_level(log::LevelFilter::Trace);
-    // A Co-Simulation-only FMU (the controller) exports no Model Exchange function; the plant,
-    // which serves both interfaces, exports them all.
+fn model_exchange_functions_are_exported_exactly_by_the_fmus_that_serve_it() {
     let model_exchange_exports = |path: &std::path::Path| {
         // SAFETY: an FMU library; the bindings type each symbol as the header declares it.
         let b = unsafe { sys::Fmi2Binding::new(path) }.expect("load with fmi-sys");
@@ -453,30 +449,30 @@ fn the_library_works_through_bindings_generated_from_the_headers() {
             b.fmi2GetNominalsOfContinuousStates.is_ok(),
         ]
     };
-    assert!(
-        !model_exchange_exports(&Fmu::load(common::CONTROLLER).path).contains(&true),
-        "a Co-Simulation-only FMU exports Model Exchange functions"
-    );
-    assert!(
-        !model_exchange_exports(&Fmu::load(PLANT).path).contains(&false),
-        "the plant lacks a Model Exchange function"
-    );
+    // The registry has FMUs of both kinds, so neither case goes unchecked.
+    let mut kinds = [false; 2];
+    for model in models() {
+        let fmu = Fmu::load(model);
+        let serves = fmu.xml.contains("<ModelExchange");
+        kinds[usize::from(serves)] = true;
+        let exports = model_exchange_exports(&fmu.path);
+        if serves {
+            assert!(!exports.contains(&false), "{model} serves Model Exchange but lacks one of its functions");
+        } else {
+            assert!(!exports.contains(&true), "{model}, a Co-Simulation-only FMU, exports Model Exchange functions");
+        }
+    }
+    assert_eq!(kinds, [true; 2], "the registry has no FMU of one kind (Co-Simulation only, Model Exchange)");
+}
+
+#[test]
+fn the_library_works_through_bindings_generated_from_the_headers() {
+    let _ = log::set_logger(&CAPTURE);
+    log::set_max_level(log::LevelFilter::Trace);
     let fmu = Fmu::load(PLANT);
     // SAFETY: an FMU library; the bindings type each symbol as the header declares it.
     let b = unsafe { sys::Fmi2Binding::new(&fmu.path) }.expect("load with fmi-sys");
     with_functions!(assert_exported, b);
-    let _model_exchange_only = [
-        b.fmi2EnterEventMode.is_ok(),
-        b.fmi2NewDiscreteStates.is_ok(),
-        b.fmi2EnterContinuousTimeMode.is_ok(),
-        b.fmi2CompletedIntegratorStep.is_ok(),
-        b.fmi2SetTime.is_ok(),
-        b.fmi2SetContinuousStates.is_ok(),
-        b.fmi2GetDerivatives.is_ok(),
-        b.fmi2GetEventIndicators.is_ok(),
-        b.fmi2GetContinuousStates.is_ok(),
-        b.fmi2GetNominalsOfContinuousStates.is_ok(),
-    ];
 
     let name = "through-fmi-sys";
     let callbacks = sys::fmi2CallbackFunctions {
