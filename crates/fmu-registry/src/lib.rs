@@ -12,7 +12,7 @@
 //! crate-type = ["cdylib"]
 //!
 //! [package.metadata.fmu]
-//! kind = "plant"                          # "plant" or "controller"
+//! kind = "plant"                          # "plant", "controller" or "source" (a signal generator)
 //! partner = "FlexibleJointController"     # the FMU it is coupled with in closed loops (optional)
 //! ```
 #![forbid(unsafe_code)]
@@ -27,6 +27,8 @@ use serde_json::Value;
 pub enum Kind {
     Plant,
     Controller,
+    /// A signal generator without inputs (the reference trajectory).
+    Source,
 }
 
 /// One registered FMU.
@@ -77,7 +79,10 @@ pub fn parse(metadata: &str) -> Result<Vec<FmuCrate>, String> {
         let kind = match table["kind"].as_str() {
             Some("plant") => Kind::Plant,
             Some("controller") => Kind::Controller,
-            other => return Err(culprit(&format!("kind must be \"plant\" or \"controller\", not {other:?}"))),
+            Some("source") => Kind::Source,
+            other => {
+                return Err(culprit(&format!("kind must be \"plant\", \"controller\" or \"source\", not {other:?}")))
+            }
         };
         let partner = match &table["partner"] {
             Value::Null => None,
@@ -133,10 +138,12 @@ mod tests {
         let text = metadata(&[
             package("c", "Ctrl", r#"{"fmu":{"kind":"controller","partner":"Plant"}}"#),
             package("p", "Plant", r#"{"fmu":{"kind":"plant"}}"#),
+            package("r", "Ref", r#"{"fmu":{"kind":"source"}}"#),
             package("tool", "x", "null"),
         ]);
         let fmus = parse(&text).unwrap();
-        assert_eq!(fmus.len(), 2);
+        assert_eq!(fmus.len(), 3);
+        assert_eq!(fmus[2].kind, Kind::Source);
         assert_eq!(fmus[0].identifier, "Ctrl");
         assert_eq!(fmus[0].kind, Kind::Controller);
         assert_eq!(fmus[0].partner.as_deref(), Some("Plant"));

@@ -4,7 +4,8 @@
 #![allow(non_snake_case)] // the library is named after the model identifier
 #![deny(unsafe_code)] // the C boundary is fmu-framework's; export_fmu! allows what it generates
 
-pub mod laws;
+/// The laws live in crates/control-laws, shared with the per-law controller FMUs.
+pub use control_laws::single_link as laws;
 pub mod model;
 pub mod variables;
 

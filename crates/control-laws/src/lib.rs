@@ -1,0 +1,11 @@
+//! The control laws of the single-link controllers, in one place for every FMU that runs them:
+//! `FlexibleJointController` (all three, chosen by its enumeration `mode`) and the per-law FMUs
+//! (`FlexibleJointNdcController`, `FlexibleJointPpiController`,
+//! `FlexibleJointSlidingModeController`), which exist because several SSP tools ignore FMI 2.0
+//! enumerations (docs/ssp.md).
+#![forbid(unsafe_code)]
+
+pub mod sampled;
+pub mod single_link;
+
+pub use single_link::*;
