@@ -8,8 +8,10 @@
 #                                         `python3 -m venv` cannot work
 #   scripts/bootstrap.sh --for test       that, and what the tests need: libclang-dev (bindgen, for
 #                                         the layout test against the FMI headers, tests/abi
-#                                         headers.rs) and valgrind (tests/abi leaks.rs, the
+#                                         headers.rs), valgrind (tests/abi leaks.rs, the
 #                                         memcheck session of tests/python/test_native_engine.py)
+#                                         and libtbb12 (Ecos, the SSP engine of ecospy, in
+#                                         tests/python/test_ssp_tools.py)
 #   scripts/bootstrap.sh --for sanitize   that, and llvm (llvm-symbolizer, for readable ASan
 #                                         reports; scripts/sanitize.sh)
 #
@@ -44,6 +46,7 @@ missing=()
 if [ "$purpose" != run ]; then
     installed libclang-dev || missing+=(libclang-dev)
     command -v valgrind >/dev/null 2>&1 || missing+=(valgrind)
+    installed libtbb12 || missing+=(libtbb12)
 fi
 if [ "$purpose" = sanitize ]; then
     command -v llvm-symbolizer >/dev/null 2>&1 || missing+=(llvm)

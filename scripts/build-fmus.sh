@@ -36,3 +36,4 @@ cargo run --release --quiet -p fmu-pack -- --lib-dir "$LIB_DIR" --all
 cp "$LIB_DIR/libcosim_loop.so" dist/.libcosim_loop.so.tmp
 mv -f dist/.libcosim_loop.so.tmp dist/libcosim_loop.so
 echo "[build-fmus] dist/libcosim_loop.so (the Python master's native loop)" >&2
+[ -x .venv/bin/python ] || bash scripts/setup-venv.sh >&2; .venv/bin/python scripts/ssp-pack.py  # dist/ssp/*.ssp (docs/ssp.md)

@@ -1,0 +1,241 @@
+"""The closed loops as SSP systems: components, connections (docs/model.md §3) and parameter sets.
+
+One package per control law: an SSP system fixes its components, and tools that ignore FMI
+enumerations (libcosim, Ecos) could not switch the combined controller's law, so each package
+holds the per-law controller FMU of its law (docs/ssp.md). Every parameter set names its values
+by ``<component>.<variable>``, the form fmpy's ``simulate_ssp`` and the SSV prefixes use.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+REFERENCE = "FlexibleJointReference"
+PLANT = "FlexibleJointPlant"
+ARM = "FlexibleJointArm2"
+ARM_CONTROLLER = "FlexibleJointArm2Controller"
+LAW_FMUS = {
+    "ppi": "FlexibleJointPpiController",
+    "ndc": "FlexibleJointNdcController",
+    "sliding-mode": "FlexibleJointSlidingModeController",
+}
+# The combined controller's `mode` item of each law, for runs of the combined FMU that a test
+# compares the per-law FMUs with.
+LAW_MODES = {"ppi": "CascadePPI", "ndc": "NonlinearDamping", "sliding-mode": "SlidingMode"}
+
+
+@dataclass(frozen=True)
+class ParameterSet:
+    """A named set of start values, ``{"component.variable": value}``, and where they come from."""
+
+    name: str
+    description: str
+    values: dict[str, float]
+    # The experiment it belongs to (stop time and step of the study that gave the numbers).
+    stop_time: float = 2.0
+    step_size: float = 1e-3
+
+
+@dataclass(frozen=True)
+class System:
+    """One SSP package: its components (name → FMU identifier) and connections (from → to)."""
+
+    name: str
+    description: str
+    components: dict[str, str]
+    connections: list[tuple[str, str]]
+    parameter_sets: list[ParameterSet] = field(default_factory=list)
+    stop_time: float = 2.0
+    step_size: float = 1e-3
+
+    @property
+    def default_set(self) -> ParameterSet:
+        """The set the SSD binds: the first."""
+        return self.parameter_sets[0]
+
+    def parameter_set(self, name: str) -> ParameterSet:
+        for p in self.parameter_sets:
+            if p.name == name:
+                return p
+        known = ", ".join(p.name for p in self.parameter_sets)
+        raise KeyError(f"{self.name}: no parameter set {name!r} (known: {known})")
+
+
+# docs/model.md §3: reference → controller, plant measurements → controller, torque → plant.
+AXIS_CONNECTIONS = [
+    ("reference.theta_ref", "controller.theta_ref"),
+    ("reference.omega_ref", "controller.omega_ref"),
+    ("plant.theta_l", "controller.theta_l"),
+    ("plant.omega_l", "controller.omega_l"),
+    ("plant.omega_m", "controller.omega_m"),
+    ("controller.tau_m", "plant.tau_m"),
+]
+
+ARM_CONNECTIONS = [
+    *[(f"reference{j}.{out}", f"controller.{inp}{j}") for j in (1, 2) for out, inp in
+      (("theta_ref", "q_ref"), ("omega_ref", "dq_ref"), ("alpha_ref", "ddq_ref"))],
+    *[(f"arm.{v}", f"controller.{v}") for v in ("q1", "q2", "dq1", "dq2", "dtheta1", "dtheta2")],
+    ("controller.tau_m1", "arm.tau_m1"),
+    ("controller.tau_m2", "arm.tau_m2"),
+]  # fmt: skip
+
+# Paper 1 (Tables 2 and 3, docs/model.md §2.1) and the experiments of docs/model.md §3.
+TABLE_2 = {
+    "ppi": {"kpp": 33.453, "kvp": 0.183, "kvi": 0.432, "kvff": 0.0},
+    "ndc": {"Kp": 11.237, "Ki": 5.503, "Kd": -0.436, "Kn": 0.467, "beta": -50.553},
+}
+TABLE_3 = {
+    "ppi": {"kpp": 50.0, "kvp": 0.194, "kvi": 0.0, "kvff": 0.0},
+    "ndc": {"Kp": 10.26, "Ki": 2.09e-8, "Kd": -6.02e-2, "Kn": 8.74e-2, "beta": -299.92},
+}
+STEP = {"offset": 0.0, "step_amplitude": 1.0, "sine_amplitude": 0.0, "cosine_amplitude": 0.0, "frequency": 1.0,
+        "start_time": 0.0}  # fmt: skip
+SINE = {**STEP, "step_amplitude": 0.0, "sine_amplitude": 1.0, "frequency": 1.0}
+# The sliding-mode study (python/flexjoint/sliding_study.py): θ_ref = A(1 − cos πt), h = 0.1 ms.
+LINK_RISE = {**STEP, "step_amplitude": 0.0, "cosine_amplitude": 0.5, "frequency": 0.5}
+LINK_GAINS = {"kp_s": 2.0, "kv_s": 0.1, "gamma0": 0.05, "gamma1": 0.0, "gamma2": 0.0, "phi": 0.0, "K2": 0.1}
+ARM_GAINS = {"kp": 100.0, "kv": 10.0, "gamma0": 1.0, "gamma1": 0.0, "gamma2": 0.0, "phi": 0.0, "K2": 10.0}
+ARM_LAYER = 1.0
+HANGING = -math.pi / 2
+ARM_RISE = (
+    {**STEP, "offset": HANGING, "step_amplitude": 0.0, "cosine_amplitude": 0.6, "frequency": 0.5},
+    {**STEP, "step_amplitude": 0.0, "cosine_amplitude": 0.4, "frequency": 0.5},
+)
+LAW_NAMES = {"ppi": "cascaded P-PI", "ndc": "nonlinear damping controller", "sliding-mode": "sliding-mode controller"}
+EXPERIMENTS = {"step": (STEP, 2.0, "a 1 rad step, 2 s"), "sine": (SINE, 4.0, "a 1 rad 1 Hz sine, 4 s")}
+
+
+def _prefixed(component: str, values: dict[str, float]) -> dict[str, float]:
+    return {f"{component}.{k}": float(v) for k, v in values.items()}
+
+
+def _paper1(table: str, law: str) -> ParameterSet:
+    gains = (TABLE_2 if table == "table2" else TABLE_3)[law]
+    experiment = "step" if table == "table2" else "sine"
+    reference, stop, what = EXPERIMENTS[experiment]
+    number = table[-1]
+    return ParameterSet(
+        name=f"paper1-{table}-{law}",
+        description=f"Paper 1 (Jafari, Dhaouadi et al.), Table {number}: the {LAW_NAMES[law]}'s gains, tuned there "
+        f"for {what} (docs/model.md §2.1, §3); the plant keeps its defaults, Table 1.",
+        values={**_prefixed("reference", reference), **_prefixed("controller", gains)},
+        stop_time=stop,
+    )
+
+
+def tuned_sets(summary: list[dict], law: str) -> list[ParameterSet]:
+    """``tuned-<experiment>-<law>``: per experiment, the lowest-SSE verified-stable tuned gains of
+    the reproduction (results/summary.json, written by ``python -m flexjoint``)."""
+    controller = {"ppi": "CascadePPI", "ndc": "NonlinearDamping"}.get(law)
+    out = []
+    for experiment, (reference, stop, what) in EXPERIMENTS.items():
+        rows = [
+            r
+            for r in summary
+            if r.get("group", "main") == "main"
+            and r["controller"] == controller
+            and r["experiment"] == experiment
+            and r["gain_set"] != "paper"
+            and r.get("stable")
+            and r.get("run_error") is None
+            and r["settings"].get("velocity_feedback", "Motor") == "Motor"
+            and r["settings"].get("C", 0.0) == 0.0
+            and r["settings"].get("m_link", 0.0) == 0.0
+            and not r["settings"].get("extra_plant")
+            and r["h"] == 1e-3
+        ]
+        if not rows:
+            continue
+        best = min(rows, key=lambda r: r["sse"])
+        s = best["settings"]
+        ref = dict(reference)
+        if experiment == "step":
+            ref["step_amplitude"] = s["amplitude"]
+        else:
+            ref.update(sine_amplitude=s["amplitude"], frequency=s["frequency"])
+        out.append(
+            ParameterSet(
+                name=f"tuned-{experiment}-{law}",
+                description=f"The reproduction's best verified-stable tuned {LAW_NAMES[law]} for {what}: gain set "
+                f"'{best['gain_set']}' ({best['id']}) of results/summary.json, SSE {best['sse']:.10g} "
+                f"(Gauss-Seidel, h = {best['h']:g} s).",
+                values={**_prefixed("reference", ref), **_prefixed("controller", best["gains"])},
+                stop_time=float(s["horizon"]),
+            )
+        )
+    return out
+
+
+def axis_system(law: str, summary: list[dict] | None = None) -> System:
+    """The single-link loop with the per-law controller of ``law`` ("ppi", "ndc", "sliding-mode")."""
+    suffix = {"ppi": "", "ndc": "-NDC", "sliding-mode": "-SlidingMode"}[law]
+    if law == "sliding-mode":
+        sets = [
+            ParameterSet(
+                name="sliding-mode",
+                description="Paper 2's variable-structure law for one link (Wang, Khing, Soh, eqs. 3-8, n = 1) with "
+                "this project's gains (python/flexjoint/sliding_study.py LINK_GAINS: k_p = 2, k_v = 0.1, "
+                "gamma0 = 0.05, K2 = 0.1, sgn(s)) on the study's reference 0.5 (1 - cos pi t), h = 0.1 ms, 2 s.",
+                values={**_prefixed("reference", LINK_RISE), **_prefixed("controller", LINK_GAINS)},
+                step_size=1e-4,
+            ),
+            ParameterSet(
+                name="sliding-mode-layer",
+                description="As sliding-mode, with the boundary layer phi = 1 rad/s of the sliding-mode study "
+                "(python/flexjoint/sliding_study.py LINK_LAYER) instead of sgn(s).",
+                values={**_prefixed("reference", LINK_RISE), **_prefixed("controller", {**LINK_GAINS, "phi": 1.0})},
+                step_size=1e-4,
+            ),
+        ]
+    else:
+        sets = [_paper1("table2", law), _paper1("table3", law), *tuned_sets(summary or [], law)]
+    return System(
+        name=f"FlexibleJointAxis{suffix.replace('-', '')}",
+        description=f"Single-link flexible-joint axis (paper 1) in closed loop with the {LAW_NAMES[law]} "
+        "(docs/model.md §3): reference → controller ← plant measurements, controller torque → plant.",
+        components={"reference": REFERENCE, "controller": LAW_FMUS[law], "plant": PLANT},
+        connections=AXIS_CONNECTIONS,
+        parameter_sets=sets,
+        stop_time=sets[0].stop_time,
+        step_size=sets[0].step_size,
+    )
+
+
+def arm_system() -> System:
+    """Spong's 2-link elastic-joint arm with paper 2's controller (feedforward None, the FMU's default:
+    tools that ignore enumerations run it as intended)."""
+    refs = {**_prefixed("reference1", ARM_RISE[0]), **_prefixed("reference2", ARM_RISE[1])}
+    where = (
+        "Paper 2 (Wang, Khing, Soh), eqs. 3-8 for n = 2, with the 2-link study's gains "
+        "(python/flexjoint/sliding_study.py ARM_GAINS: k_p = 100, k_v = 10, gamma0 = 1, K2 = 10) and reference "
+        "q1 = -pi/2 + 0.6 (1 - cos pi t), q2 = 0.4 (1 - cos pi t) from the hanging pose, h = 0.1 ms, 2 s"
+    )
+    sets = [
+        ParameterSet(
+            name="paper2-arm-sgn",
+            description=f"{where}; the pure switching law sgn(s) (phi = 0).",
+            values={**refs, **_prefixed("controller", ARM_GAINS)},
+            step_size=1e-4,
+        ),
+        ParameterSet(
+            name="paper2-arm-layer",
+            description=f"{where}; the boundary layer phi = {ARM_LAYER:g} rad/s (the study's ARM_LAYER).",
+            values={**refs, **_prefixed("controller", {**ARM_GAINS, "phi": ARM_LAYER})},
+            step_size=1e-4,
+        ),
+    ]
+    return System(
+        name="FlexibleJointArm2",
+        description="Two-link arm with elastic joints (paper 2, Spong's model) in closed loop with paper 2's "
+        "variable-structure controller (docs/model.md §3, §4); one reference FMU per joint.",
+        components={"reference1": REFERENCE, "reference2": REFERENCE, "controller": ARM_CONTROLLER, "arm": ARM},
+        connections=ARM_CONNECTIONS,
+        parameter_sets=sets,
+        stop_time=2.0,
+        step_size=1e-4,
+    )
+
+
+def all_systems(summary: list[dict] | None = None) -> list[System]:
+    return [*(axis_system(law, summary) for law in LAW_FMUS), arm_system()]
