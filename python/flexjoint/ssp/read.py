@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 import zipfile
+import zlib
 from dataclasses import dataclass, field
 from pathlib import Path
 from xml.etree import ElementTree as ET
@@ -22,6 +23,7 @@ NS = {
     "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
     "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
     "osp": "http://opensimulationplatform.com/SSP/OSPAnnotations",
+    "fj": "https://github.com/flexjoint/ssp/experiment",
 }
 
 
@@ -46,6 +48,7 @@ class Package:
     connections: list[Connection]
     parameter_sets: dict[str, dict[str, float]]  # name → {"component.variable": value}
     descriptions: dict[str, str]
+    experiments: dict[str, tuple[float | None, float | None]]  # set → (stop time, step) it was made for
     default_set: str | None
     start_time: float
     stop_time: float | None
@@ -77,6 +80,14 @@ def _float(x: str | None, where: str) -> float | None:
         return float(x)
     except ValueError:
         raise SspError(f"{where}: {x!r} is not a number") from None
+
+
+def experiment_of(data: bytes, where: str) -> tuple[float | None, float | None]:
+    """(stop time, step size) of this project's experiment annotation of an SSV, if any."""
+    e = _parse(data, where).find("ssv:Annotations/ssc:Annotation/fj:Experiment", NS)
+    if e is None:
+        return None, None
+    return _float(e.get("stopTime"), where), _float(e.get("stepSize"), where)
 
 
 def parse_ssv(data: bytes, where: str) -> tuple[str, str, dict[str, tuple[float, str | None]]]:
@@ -120,7 +131,10 @@ def read_package(path: str | Path) -> Package:
     except zipfile.BadZipFile as e:
         raise SspError(f"{path}: not a zip archive, so not an SSP package ({e})") from None
     with z:
-        bad = z.testzip()
+        try:
+            bad = z.testzip()
+        except zlib.error as e:  # a damaged deflate stream, not just a wrong CRC
+            raise SspError(f"{path}: corrupt zip ({e})") from None
         if bad is not None:
             raise SspError(f"{path}: corrupt zip entry {bad}")
         entries = z.namelist()
@@ -191,7 +205,7 @@ def read_package(path: str | Path) -> Package:
             if source not in entries:
                 raise SspError(f"{where}: parameter binding to {source}, which the package does not contain")
             default = Path(source).stem
-        sets, descriptions = {}, {}
+        sets, descriptions, experiments = {}, {}, {}
         for entry in sorted(e for e in entries if e.startswith("resources/") and e.endswith(".ssv") and e.count("/") == 1):
             swhere = f"{path}!{entry}"
             name, description, values = parse_ssv(z.read(entry), swhere)
@@ -205,6 +219,7 @@ def read_package(path: str | Path) -> Package:
                 check_value(components[component].fmu, component, variable, value, unit, swhere)
                 checked[full] = value
             sets[name], descriptions[name] = checked, description
+            experiments[name] = experiment_of(z.read(entry), swhere)
         # Component bindings (bare names; libcosim and Ecos read only these): each must be the
         # component's part of a whole set.
         for c in system.iterfind("ssd:Elements/ssd:Component", NS):
@@ -224,5 +239,5 @@ def read_package(path: str | Path) -> Package:
         stop = _float(experiment.get("stopTime"), where) if experiment is not None else None
         fixed = root.find("ssd:DefaultExperiment/ssd:Annotations/ssc:Annotation/osp:Algorithm/osp:FixedStepAlgorithm", NS)
         step = _float(fixed.get("baseStepSize"), where) if fixed is not None else None
-    return Package(path, root.get("name"), components, connections, sets, descriptions, default,
+    return Package(path, root.get("name"), components, connections, sets, descriptions, experiments, default,
                    start or 0.0, stop, step, entries)  # fmt: skip

@@ -69,7 +69,8 @@ def simulate(
     h: float | None = None,
     stop_time: float | None = None,
 ) -> Result:
-    """Runs ``package`` with the named parameter set (default: the one the SSD binds)."""
+    """Runs ``package`` with the named parameter set (default: the one the SSD binds), over the
+    stop time and step the set was made for unless given."""
     from fmpy import extract
     from fmpy.fmi2 import FMU2Slave
 
@@ -78,8 +79,10 @@ def simulate(
     pkg = package if isinstance(package, Package) else read_package(package)
     name = parameter_set or pkg.default_set
     values = pkg.parameter_set(name)
-    h = h or pkg.step_size or 1e-3
-    stop = stop_time if stop_time is not None else (pkg.stop_time or 1.0)
+    # The set's own experiment (its annotation), else the package's DefaultExperiment.
+    set_stop, set_h = pkg.experiments.get(name, (None, None)) if name else (None, None)
+    h = h or set_h or pkg.step_size or 1e-3
+    stop = stop_time if stop_time is not None else (set_stop or pkg.stop_time or 1.0)
     n = int(round((stop - pkg.start_time) / h))
     t0 = pkg.start_time
     tmp = Path(tempfile.mkdtemp(prefix="flexjoint-ssp-"))

@@ -24,7 +24,10 @@ NS = {
     "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
     "osp": "http://opensimulationplatform.com/SSP/OSPAnnotations",
     "oms": "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd",
+    # This project's annotation of a parameter set: the experiment its numbers belong to.
+    "fj": "https://github.com/flexjoint/ssp/experiment",
 }
+EXPERIMENT_ANNOTATION = "org.flexjoint.experiment"
 FMU_TYPE = "application/x-fmu-sharedlibrary"
 ZIP_DATE = (1980, 1, 1, 0, 0, 0)
 
@@ -85,6 +88,10 @@ def ssv(system: System, pset: ParameterSet, fmus: dict[str, FmuInfo], only: str 
         if v.unit:
             units[v.unit] = fmus[system.components[component]].units[v.unit]
     _units(root, "ssv:Units", units)
+    # The stop time and step of the study the numbers come from (a set for a 4 s sine run over
+    # the 2 s of the DefaultExperiment would give another SSE); tools may ignore it.
+    note = _el(_el(root, "ssv:Annotations"), "ssc:Annotation", type=EXPERIMENT_ANNOTATION)
+    _el(note, "fj:Experiment", stopTime=_num(pset.stop_time), stepSize=_num(pset.step_size))
     return _xml(root, [])
 
 

@@ -1,0 +1,263 @@
+"""The SSP packages (dist/ssp/*.ssp, docs/ssp.md): schema validity, content, the checks that
+refuse bad input before any simulation, and runs through the project's SSD-reading master.
+
+Runs in other SSP tools are in test_ssp_tools.py.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import math
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from conftest import DIST_DIR, REPO_ROOT
+from flexjoint import ClosedLoop, Sine, Step
+from flexjoint.ssp.fmu_info import SspError
+from flexjoint.ssp.read import read_package
+from flexjoint.ssp.run import simulate
+from flexjoint.ssp.systems import LAW_MODES, all_systems
+
+SSP_DIR = DIST_DIR / "ssp"
+PACKAGES = ["FlexibleJointAxis", "FlexibleJointAxisNDC", "FlexibleJointAxisSlidingMode", "FlexibleJointArm2"]
+SUMMARY = REPO_ROOT / "results" / "summary.json"
+
+
+def _path(name: str) -> Path:
+    path = SSP_DIR / f"{name}.ssp"
+    assert path.is_file(), f"{path} missing: scripts/build-fmus.sh writes it"
+    return path
+
+
+def _schema(name: str):
+    import fmpy
+    from lxml import etree
+
+    return etree.XMLSchema(etree.parse(str(Path(fmpy.__file__).parent / "ssp" / "schema" / name)))
+
+
+@pytest.mark.parametrize("name", PACKAGES)
+def test_ssd_and_every_ssv_validate_against_the_ssp_1_0_schemas(name):
+    from lxml import etree
+
+    ssd_schema = _schema("SystemStructureDescription.xsd")
+    ssv_schema = _schema("SystemStructureParameterValues.xsd")
+    with zipfile.ZipFile(_path(name)) as z:
+        ssd = etree.fromstring(z.read("SystemStructure.ssd"))
+        assert ssd_schema.validate(ssd), ssd_schema.error_log
+        ssvs = [n for n in z.namelist() if n.endswith(".ssv")]
+        assert ssvs
+        for entry in ssvs:
+            doc = etree.fromstring(z.read(entry))
+            assert ssv_schema.validate(doc), f"{entry}: {ssv_schema.error_log}"
+            # Named like its file (the whole set) or its folder (one component's part of it).
+            stem = Path(entry).stem if entry.count("/") == 1 else Path(entry).parent.name
+            assert doc.get("name") == stem and doc.get("description")
+
+
+@pytest.mark.parametrize("name", PACKAGES)
+def test_package_layout_connections_and_annotations(name):
+    system = next(s for s in all_systems(json.loads(SUMMARY.read_text()) if SUMMARY.is_file() else []) if s.name == name)
+    with zipfile.ZipFile(_path(name)) as z:
+        infos = z.infolist()
+        names = [i.filename for i in infos]
+        ssd = z.read("SystemStructure.ssd").decode()
+    assert names == sorted(names) and all(i.date_time == (1980, 1, 1, 0, 0, 0) for i in infos), "deterministic"
+    assert names[0] == "SystemStructure.ssd"
+    for identifier in set(system.components.values()):
+        fmu = (DIST_DIR / f"{identifier}.fmu").read_bytes()
+        with zipfile.ZipFile(_path(name)) as z:
+            assert z.read(f"resources/{identifier}.fmu") == fmu, "the package carries the built FMU"
+    pkg = read_package(_path(name))
+    assert {(c.start, c.end) for c in pkg.connections} == {
+        (tuple(a.split(".", 1)), tuple(b.split(".", 1))) for a, b in system.connections
+    }
+    assert pkg.default_set == system.parameter_sets[0].name
+    assert set(pkg.parameter_sets) == {p.name for p in system.parameter_sets}
+    assert pkg.step_size == system.step_size and pkg.stop_time == system.stop_time
+    # One annotation per tool, in its own namespace.
+    assert 'type="com.opensimulationplatform"' in ssd and "osp:FixedStepAlgorithm" in ssd
+    assert 'type="org.openmodelica"' in ssd and "oms:FixedStepMaster" in ssd
+    assert 'unit="rad"' in ssd and 'unit="N.m"' in ssd
+
+
+def test_axis_connections_are_model_md_section_3():
+    pkg = read_package(_path("FlexibleJointAxis"))
+    got = sorted(f"{a[0]}.{a[1]} -> {b[0]}.{b[1]}" for a, b in ((c.start, c.end) for c in pkg.connections))
+    assert got == sorted(
+        [
+            "controller.tau_m -> plant.tau_m",
+            "plant.omega_l -> controller.omega_l",
+            "plant.omega_m -> controller.omega_m",
+            "plant.theta_l -> controller.theta_l",
+            "reference.omega_ref -> controller.omega_ref",
+            "reference.theta_ref -> controller.theta_ref",
+        ]
+    )
+
+
+def test_the_default_set_is_paper1_table2_ppi_and_reproduces_sse_29_62(report):
+    pkg = read_package(_path("FlexibleJointAxis"))
+    assert pkg.default_set == "paper1-table2-ppi"
+    r = simulate(pkg)  # no set named: the one the SSD binds; Gauss-Seidel, h from the SSD (1 ms)
+    assert r.h == 1e-3 and r.t[-1] == pytest.approx(2.0)
+    e = r["reference.theta_ref"] - r["plant.theta_l"]
+    sse = float(np.sum(e[1:] ** 2))
+    report(f"SSP master, FlexibleJointAxis.ssp paper1-table2-ppi (Gauss-Seidel, 1 ms): SSE {sse:.6f}")
+    assert round(sse, 2) == 29.62
+
+
+def test_every_tuned_set_reproduces_its_sse_from_the_summary(report):
+    if not SUMMARY.is_file():
+        pytest.skip("results/summary.json is written by the main command (python -m flexjoint); no tuned sets yet")
+    rows = {r["id"]: r for r in json.loads(SUMMARY.read_text())}
+    checked = 0
+    for name in ("FlexibleJointAxis", "FlexibleJointAxisNDC"):
+        pkg = read_package(_path(name))
+        for set_name, description in pkg.descriptions.items():
+            if not set_name.startswith("tuned-"):
+                continue
+            row_id = description.split("(")[1].split(")")[0]
+            r = simulate(pkg, set_name)
+            e = r["reference.theta_ref"] - r["plant.theta_l"]
+            sse = float(np.sum(e[1:] ** 2))
+            report(f"{name} {set_name}: SSE {sse:.10g} (summary {rows[row_id]['sse']:.10g})")
+            assert abs(sse - rows[row_id]["sse"]) <= 1e-9 * rows[row_id]["sse"]
+            assert rows[row_id]["stable"]
+            checked += 1
+    assert checked == 4, "tuned step and sine sets of both paper-1 laws"
+
+
+@pytest.mark.parametrize(
+    "name, set_name, mode",
+    [
+        ("FlexibleJointAxis", "paper1-table2-ppi", "CascadePPI"),
+        ("FlexibleJointAxis", "paper1-table3-ppi", "CascadePPI"),
+        ("FlexibleJointAxisNDC", "paper1-table2-ndc", "NonlinearDamping"),
+        ("FlexibleJointAxisNDC", "paper1-table3-ndc", "NonlinearDamping"),
+    ],
+)
+def test_per_law_packages_equal_the_combined_controller_in_closed_loop(name, set_name, mode, report):
+    """The SSD master with the per-law FMU against ClosedLoop (hand-wired, combined controller with
+    `mode`): the same law, sampling and coupling, so the same numbers to the bit."""
+    pkg = read_package(_path(name))
+    r = simulate(pkg, set_name)
+    values = pkg.parameter_sets[set_name]
+    gains = {k.split(".", 1)[1]: v for k, v in values.items() if k.startswith("controller.")}
+    ref = Step(values["reference.step_amplitude"]) if "table2" in set_name else Sine(1.0, 1.0)
+    with ClosedLoop(DIST_DIR / "FlexibleJointPlant.fmu", DIST_DIR / "FlexibleJointController.fmu") as loop:
+        loop.configure(controller={"mode": mode})
+        traj = loop.simulate(ref, r.t[-1], r.h, gains=gains)
+    assert LAW_MODES[{"CascadePPI": "ppi", "NonlinearDamping": "ndc"}[mode]] == mode
+    if "table2" in set_name:  # a step: the same inputs, so the same numbers to the bit
+        np.testing.assert_array_equal(r["plant.theta_l"], traj.theta_l)
+        np.testing.assert_array_equal(r["controller.tau_m"][:-1], traj.tau_m[:-1])
+    else:  # the sine from Rust's sin in the reference FMU, numpy's in Sine: rounding apart
+        d = np.max(np.abs(r["plant.theta_l"] - traj.theta_l))
+        report(f"{name} {set_name}: SSD master vs ClosedLoop max |d theta_l| {d:.2e} rad")
+        assert d <= 1e-12
+
+
+def test_sliding_mode_package_equals_the_combined_controller():
+    pkg = read_package(_path("FlexibleJointAxisSlidingMode"))
+    r = simulate(pkg, "sliding-mode")
+    gains = {k.split(".", 1)[1]: v for k, v in pkg.parameter_sets["sliding-mode"].items() if k.startswith("controller.")}
+
+    def rise(t):
+        return 0.5 * (1 - np.cos(math.pi * t)), 0.5 * math.pi * np.sin(math.pi * t)
+
+    with ClosedLoop(DIST_DIR / "FlexibleJointPlant.fmu", DIST_DIR / "FlexibleJointController.fmu") as loop:
+        loop.configure(controller={"mode": "SlidingMode"})
+        traj = loop.simulate(rise, r.t[-1], r.h, gains=gains)
+    # The reference FMU computes 2π·0.5 = π and Rust's sin/cos: agreement to rounding.
+    assert np.max(np.abs(r["plant.theta_l"] - traj.theta_l)) <= 1e-9
+
+
+# --------------------------------------------------------------------------- bad input
+
+
+def _rewrite(src: Path, dst: Path, edit) -> Path:
+    """A copy of the package with ``edit(entries)`` applied to its {name: bytes}."""
+    with zipfile.ZipFile(src) as z:
+        entries = {n: z.read(n) for n in z.namelist()}
+    edit(entries)
+    with zipfile.ZipFile(dst, "w") as z:
+        for n, data in entries.items():
+            z.writestr(n, data)
+    return dst
+
+
+def _replace(entry: str, old: str, new: str, count: int = 1):
+    def edit(entries):
+        text = entries[entry].decode()
+        assert old in text, f"{old!r} not in {entry}"
+        entries[entry] = text.replace(old, new, count).encode()
+
+    return edit
+
+
+@pytest.mark.parametrize(
+    "edit, culprit",
+    [
+        (
+            _replace("SystemStructure.ssd", 'startElement="plant" startConnector="omega_m"', 'startElement="plant" startConnector="omega_x"'),
+            ["plant.omega_x", "FlexibleJointPlant", "no variable 'omega_x'"],
+        ),
+        (
+            _replace("resources/paper1-table2-ppi.ssv", 'name="controller.kvi"', 'name="controller.kvj"'),
+            ["paper1-table2-ppi.ssv", "controller.kvj", "no variable 'kvj'"],
+        ),
+        (
+            _replace("resources/paper1-table3-ppi.ssv", 'name="reference.frequency">\n      <ssv:Real value="1.0"', 'name="reference.frequency">\n      <ssv:Real value="-1.0"'),
+            ["paper1-table3-ppi.ssv", "reference.frequency = -1.0", "outside its range"],
+        ),
+        (lambda e: e.pop("resources/FlexibleJointPlant.fmu"), ["component 'plant'", "resources/FlexibleJointPlant.fmu"]),
+        (
+            _replace("SystemStructure.ssd", '<ssd:Connector name="tau_m" kind="output">\n            <ssc:Real unit="N.m"', '<ssd:Connector name="tau_m" kind="output">\n            <ssc:Real unit="rad"'),
+            ["controller.tau_m", "unit 'rad'", "'N.m'"],
+        ),
+        (
+            _replace("resources/paper1-table2-ppi/controller.ssv", 'value="33.453"', 'value="33.5"'),
+            ["paper1-table2-ppi/controller.ssv", "differs from controller's values"],
+        ),
+    ],
+    ids=["connection-to-unknown-variable", "unknown-parameter", "value-out-of-range", "missing-fmu", "unit-mismatch",
+         "component-binding-differs"],
+)  # fmt: skip
+def test_bad_input_is_refused_before_any_simulation_naming_the_culprit(edit, culprit, tmp_path, monkeypatch):
+    bad = _rewrite(_path("FlexibleJointAxis"), tmp_path / "bad.ssp", edit)
+    import fmpy.fmi2
+
+    def no_fmu(*args, **kwargs):
+        raise AssertionError("an FMU was loaded before the package was checked")
+
+    monkeypatch.setattr(fmpy.fmi2.FMU2Slave, "instantiate", no_fmu)
+    with pytest.raises(SspError) as error:
+        simulate(bad)
+    for part in culprit:
+        assert part in str(error.value), str(error.value)
+
+
+def test_a_corrupt_zip_is_refused(tmp_path):
+    data = _path("FlexibleJointAxis").read_bytes()
+    (tmp_path / "cut.ssp").write_bytes(data[: len(data) // 2])
+    with pytest.raises(SspError, match="cut.ssp: not a zip archive"):
+        read_package(tmp_path / "cut.ssp")
+    flipped = bytearray(data)
+    with zipfile.ZipFile(io.BytesIO(data)) as z:
+        info = z.getinfo("SystemStructure.ssd")
+    flipped[info.header_offset + 30 + len(info.filename) + 10] ^= 0xFF  # a byte of the compressed SSD
+    (tmp_path / "flipped.ssp").write_bytes(bytes(flipped))
+    with pytest.raises(SspError, match="flipped.ssp: corrupt zip"):
+        read_package(tmp_path / "flipped.ssp")
+
+
+def test_an_unknown_parameter_set_or_coupling_is_named():
+    with pytest.raises(SspError, match="no parameter set 'paper1-table9-ppi'.*paper1-table2-ppi"):
+        simulate(_path("FlexibleJointAxis"), "paper1-table9-ppi")
+    with pytest.raises(SspError, match="coupling 'relaxed'"):
+        simulate(_path("FlexibleJointAxis"), coupling="relaxed")
