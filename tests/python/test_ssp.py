@@ -61,18 +61,25 @@ def test_ssd_and_every_ssv_validate_against_the_ssp_1_0_schemas(name):
 
 @pytest.mark.parametrize("name", PACKAGES)
 def test_package_layout_connections_and_annotations(name):
-    system = next(s for s in all_systems(json.loads(SUMMARY.read_text()) if SUMMARY.is_file() else []) if s.name == name)
+    system = next(
+        s for s in all_systems(json.loads(SUMMARY.read_text()) if SUMMARY.is_file() else []) if s.name == name
+    )
     with zipfile.ZipFile(_path(name)) as z:
         infos = z.infolist()
         names = [i.filename for i in infos]
         ssd = z.read("SystemStructure.ssd").decode()
     assert names == sorted(names) and all(i.date_time == (1980, 1, 1, 0, 0, 0) for i in infos), "deterministic"
     assert names[0] == "SystemStructure.ssd"
-    for identifier in set(system.components.values()):
+    pkg = read_package(_path(name))
+    for component, identifier in system.components.items():
         fmu = (DIST_DIR / f"{identifier}.fmu").read_bytes()
         with zipfile.ZipFile(_path(name)) as z:
-            assert z.read(f"resources/{identifier}.fmu") == fmu, "the package carries the built FMU"
-    pkg = read_package(_path(name))
+            assert z.read(pkg.components[component].source) == fmu, "the package carries the built FMU"
+        # One file per instance where an FMU serves several components (Ecos mixes them up otherwise).
+        shared = list(system.components.values()).count(identifier) > 1
+        assert pkg.components[component].source == (
+            f"resources/{component}/{identifier}.fmu" if shared else f"resources/{identifier}.fmu"
+        )
     assert {(c.start, c.end) for c in pkg.connections} == {
         (tuple(a.split(".", 1)), tuple(b.split(".", 1))) for a, b in system.connections
     }
@@ -165,7 +172,9 @@ def test_per_law_packages_equal_the_combined_controller_in_closed_loop(name, set
 def test_sliding_mode_package_equals_the_combined_controller():
     pkg = read_package(_path("FlexibleJointAxisSlidingMode"))
     r = simulate(pkg, "sliding-mode")
-    gains = {k.split(".", 1)[1]: v for k, v in pkg.parameter_sets["sliding-mode"].items() if k.startswith("controller.")}
+    gains = {
+        k.split(".", 1)[1]: v for k, v in pkg.parameter_sets["sliding-mode"].items() if k.startswith("controller.")
+    }
 
     def rise(t):
         return 0.5 * (1 - np.cos(math.pi * t)), 0.5 * math.pi * np.sin(math.pi * t)
@@ -200,34 +209,38 @@ def _replace(entry: str, old: str, new: str, count: int = 1):
     return edit
 
 
-@pytest.mark.parametrize(
-    "edit, culprit",
-    [
-        (
-            _replace("SystemStructure.ssd", 'startElement="plant" startConnector="omega_m"', 'startElement="plant" startConnector="omega_x"'),
-            ["plant.omega_x", "FlexibleJointPlant", "no variable 'omega_x'"],
-        ),
-        (
-            _replace("resources/paper1-table2-ppi.ssv", 'name="controller.kvi"', 'name="controller.kvj"'),
-            ["paper1-table2-ppi.ssv", "controller.kvj", "no variable 'kvj'"],
-        ),
-        (
-            _replace("resources/paper1-table3-ppi.ssv", 'name="reference.frequency">\n      <ssv:Real value="1.0"', 'name="reference.frequency">\n      <ssv:Real value="-1.0"'),
-            ["paper1-table3-ppi.ssv", "reference.frequency = -1.0", "outside its range"],
-        ),
-        (lambda e: e.pop("resources/FlexibleJointPlant.fmu"), ["component 'plant'", "resources/FlexibleJointPlant.fmu"]),
-        (
-            _replace("SystemStructure.ssd", '<ssd:Connector name="tau_m" kind="output">\n            <ssc:Real unit="N.m"', '<ssd:Connector name="tau_m" kind="output">\n            <ssc:Real unit="rad"'),
-            ["controller.tau_m", "unit 'rad'", "'N.m'"],
-        ),
-        (
-            _replace("resources/paper1-table2-ppi/controller.ssv", 'value="33.453"', 'value="33.5"'),
-            ["paper1-table2-ppi/controller.ssv", "differs from controller's values"],
-        ),
-    ],
-    ids=["connection-to-unknown-variable", "unknown-parameter", "value-out-of-range", "missing-fmu", "unit-mismatch",
-         "component-binding-differs"],
-)  # fmt: skip
+SSD, TABLE_2, TABLE_3 = "SystemStructure.ssd", "resources/paper1-table2-ppi.ssv", "resources/paper1-table3-ppi.ssv"
+TORQUE_CONNECTOR = '<ssd:Connector name="tau_m" kind="output">\n            <ssc:Real unit='
+FREQUENCY = 'name="reference.frequency">\n      <ssv:Real value='
+BAD_INPUT = {
+    "connection-to-unknown-variable": (
+        _replace(SSD, 'startElement="plant" startConnector="omega_m"', 'startElement="plant" startConnector="omega_x"'),
+        ["plant.omega_x", "FlexibleJointPlant", "no variable 'omega_x'"],
+    ),
+    "unknown-parameter": (
+        _replace(TABLE_2, 'name="controller.kvi"', 'name="controller.kvj"'),
+        ["paper1-table2-ppi.ssv", "controller.kvj", "no variable 'kvj'"],
+    ),
+    "value-out-of-range": (
+        _replace(TABLE_3, FREQUENCY + '"1.0"', FREQUENCY + '"-1.0"'),
+        ["paper1-table3-ppi.ssv", "reference.frequency = -1.0", "outside its range"],
+    ),
+    "missing-fmu": (
+        lambda e: e.pop("resources/FlexibleJointPlant.fmu"),
+        ["component 'plant'", "resources/FlexibleJointPlant.fmu"],
+    ),
+    "unit-mismatch": (
+        _replace(SSD, TORQUE_CONNECTOR + '"N.m"', TORQUE_CONNECTOR + '"rad"'),
+        ["controller.tau_m", "unit 'rad'", "'N.m'"],
+    ),
+    "component-binding-differs": (
+        _replace("resources/paper1-table2-ppi/controller.ssv", 'value="33.453"', 'value="33.5"'),
+        ["paper1-table2-ppi/controller.ssv", "differs from controller's values"],
+    ),
+}
+
+
+@pytest.mark.parametrize("edit, culprit", BAD_INPUT.values(), ids=BAD_INPUT.keys())
 def test_bad_input_is_refused_before_any_simulation_naming_the_culprit(edit, culprit, tmp_path, monkeypatch):
     bad = _rewrite(_path("FlexibleJointAxis"), tmp_path / "bad.ssp", edit)
     import fmpy.fmi2

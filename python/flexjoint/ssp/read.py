@@ -165,7 +165,9 @@ def read_package(path: str | Path) -> Package:
                 if v is None:
                     raise SspError(f"{where}: connector {name}.{cname}: {fmu.identifier} has no variable {cname!r}")
                 if v.causality != kind:
-                    raise SspError(f"{where}: connector {name}.{cname} is an {kind}, the FMU's variable an {v.causality}")
+                    raise SspError(
+                        f"{where}: connector {name}.{cname} is an {kind}, the FMU's variable an {v.causality}"
+                    )
                 real = conn.find("ssc:Real", NS)
                 unit = real.get("unit") if real is not None else None
                 if real is not None and unit != v.unit:
@@ -206,7 +208,9 @@ def read_package(path: str | Path) -> Package:
                 raise SspError(f"{where}: parameter binding to {source}, which the package does not contain")
             default = Path(source).stem
         sets, descriptions, experiments = {}, {}, {}
-        for entry in sorted(e for e in entries if e.startswith("resources/") and e.endswith(".ssv") and e.count("/") == 1):
+        for entry in sorted(
+            e for e in entries if e.startswith("resources/") and e.endswith(".ssv") and e.count("/") == 1
+        ):
             swhere = f"{path}!{entry}"
             name, description, values = parse_ssv(z.read(entry), swhere)
             if name != Path(entry).stem:
@@ -237,7 +241,9 @@ def read_package(path: str | Path) -> Package:
         experiment = root.find("ssd:DefaultExperiment", NS)
         start = _float(experiment.get("startTime"), where) if experiment is not None else None
         stop = _float(experiment.get("stopTime"), where) if experiment is not None else None
-        fixed = root.find("ssd:DefaultExperiment/ssd:Annotations/ssc:Annotation/osp:Algorithm/osp:FixedStepAlgorithm", NS)
+        fixed = root.find(
+            "ssd:DefaultExperiment/ssd:Annotations/ssc:Annotation/osp:Algorithm/osp:FixedStepAlgorithm", NS
+        )
         step = _float(fixed.get("baseStepSize"), where) if fixed is not None else None
     return Package(path, root.get("name"), components, connections, sets, descriptions, experiments, default,
                    start or 0.0, stop, step, entries)  # fmt: skip

@@ -113,7 +113,7 @@ def simulate(
             mine = [o for o in outputs if o[0] == component]
             if mine:
                 got = slaves[component].getReal([vr[o] for o in mine])
-                value.update(zip(mine, got))
+                value.update(zip(mine, got, strict=True))
 
         def feed(component: str) -> None:
             mine = [c for c in pkg.connections if c.end[0] == component]

@@ -129,7 +129,7 @@ def tuned_sets(summary: list[dict], law: str) -> list[ParameterSet]:
     the reproduction (results/summary.json, written by ``python -m flexjoint``)."""
     controller = {"ppi": "CascadePPI", "ndc": "NonlinearDamping"}.get(law)
     out = []
-    for experiment, (reference, stop, what) in EXPERIMENTS.items():
+    for experiment, (reference, _, what) in EXPERIMENTS.items():
         rows = [
             r
             for r in summary

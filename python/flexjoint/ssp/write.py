@@ -95,6 +95,17 @@ def ssv(system: System, pset: ParameterSet, fmus: dict[str, FmuInfo], only: str 
     return _xml(root, [])
 
 
+def sources(system: System) -> dict[str, str]:
+    """Each component's FMU in the package. An FMU that serves several components is stored once
+    per component (resources/<component>/<FMU>.fmu): Ecos 0.7.2 sends the values of every instance
+    of one FMU file to the last instance (measured with the arm's two references)."""
+    ids = list(system.components.values())
+    return {
+        name: f"resources/{name}/{identifier}.fmu" if ids.count(identifier) > 1 else f"resources/{identifier}.fmu"
+        for name, identifier in system.components.items()
+    }
+
+
 def ssd(system: System, fmus: dict[str, FmuInfo]) -> bytes:
     root = _el(None, "ssd:SystemStructureDescription", version="1.0", name=system.name)
     sys_el = _el(root, "ssd:System", name=system.name, description=system.description)
@@ -103,9 +114,10 @@ def ssd(system: System, fmus: dict[str, FmuInfo]) -> bytes:
     elements = _el(sys_el, "ssd:Elements")
     units: dict[str, dict[str, int]] = {}
     inputs = {end for _, end in system.connections}
+    where = sources(system)
     for name, identifier in system.components.items():
         info = fmus[identifier]
-        comp = _el(elements, "ssd:Component", name=name, source=f"resources/{identifier}.fmu", type=FMU_TYPE)
+        comp = _el(elements, "ssd:Component", name=name, source=where[name], type=FMU_TYPE)
         conns = _el(comp, "ssd:Connectors")
         # The default set once more on each component it parametrizes, with bare names: libcosim and
         # Ecos apply only component bindings (measured: both ignore the system binding). Same values,
@@ -144,8 +156,8 @@ def package(system: System, fmu_dir: Path, out: Path) -> Path:
     """Writes ``out/<system.name>.ssp`` from the FMUs in ``fmu_dir``."""
     fmus = {identifier: read_fmu(fmu_dir / f"{identifier}.fmu") for identifier in set(system.components.values())}
     entries = {"SystemStructure.ssd": ssd(system, fmus)}
-    for identifier in sorted(fmus):
-        entries[f"resources/{identifier}.fmu"] = (fmu_dir / f"{identifier}.fmu").read_bytes()
+    for name, source in sources(system).items():
+        entries[source] = (fmu_dir / f"{system.components[name]}.fmu").read_bytes()
     for pset in system.parameter_sets:
         entries[f"resources/{pset.name}.ssv"] = ssv(system, pset, fmus)
         for component in sorted({k.split(".", 1)[0] for k in pset.values}):
