@@ -1,4 +1,5 @@
-//! `FlexibleJointNdcController`: the nonlinear damping controller (paper 1, eqs. 4-6), alone, as an FMI 2.0 Co-Simulation FMU (docs/model.md §2.1, NDC; paper 1, eqs. 4–6).
+//! `FlexibleJointNdcController`: the nonlinear damping controller (paper 1, eqs. 4-6), alone, as an
+//! FMI 2.0 Co-Simulation FMU (docs/model.md §2.1, NDC; paper 1, eqs. 4–6).
 //! The same law and sampling as `FlexibleJointController` with `mode = NonlinearDamping`, without
 //! any enumeration to set: SSP tools that ignore enumerations run it as intended (docs/ssp.md).
 #![allow(non_snake_case)] // the library is named after the model identifier

@@ -11,7 +11,8 @@ pub struct NdcController {
 
 impl Model for NdcController {
     const NAME: &'static str = "FlexibleJointNdcController";
-    const DESCRIPTION: &'static str = "Sampled-data nonlinear damping controller (PI + nonlinear motor-velocity feedback) for a flexible-joint arm";
+    const DESCRIPTION: &'static str =
+        "Sampled-data nonlinear damping controller (PI + nonlinear motor-velocity feedback) for a flexible-joint arm";
 
     fn variables() -> &'static [fmu_framework::Variable<Self>] {
         &crate::variables::VARIABLES

@@ -11,7 +11,8 @@ pub struct PpiController {
 
 impl Model for PpiController {
     const NAME: &'static str = "FlexibleJointPpiController";
-    const DESCRIPTION: &'static str = "Sampled-data cascaded P-PI position controller (inner PI loop on the motor velocity) for a flexible-joint arm";
+    const DESCRIPTION: &'static str =
+        "Sampled-data cascaded P-PI position controller (inner PI loop on the motor velocity) for a flexible-joint arm";
 
     fn variables() -> &'static [fmu_framework::Variable<Self>] {
         &crate::variables::VARIABLES

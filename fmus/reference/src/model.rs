@@ -129,7 +129,8 @@ mod tests {
 
     #[test]
     fn outputs_follow_the_time_of_the_steps() {
-        let mut r = Reference { profile: Profile { sine: 1.0, frequency: 1.0, ..Profile::default() }, ..Reference::default() };
+        let mut r =
+            Reference { profile: Profile { sine: 1.0, frequency: 1.0, ..Profile::default() }, ..Reference::default() };
         r.initialize(&Experiment { start_time: 0.25, tolerance: None }).unwrap();
         r.update_outputs();
         assert_eq!(r.theta_ref, 1.0);

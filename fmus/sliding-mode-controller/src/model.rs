@@ -11,7 +11,8 @@ pub struct SlidingModeController {
 
 impl Model for SlidingModeController {
     const NAME: &'static str = "FlexibleJointSlidingModeController";
-    const DESCRIPTION: &'static str = "Sampled-data sliding-mode (variable-structure) controller with fast-mode damping for a flexible-joint arm";
+    const DESCRIPTION: &'static str =
+        "Sampled-data sliding-mode (variable-structure) controller with fast-mode damping for a flexible-joint arm";
 
     fn variables() -> &'static [fmu_framework::Variable<Self>] {
         &crate::variables::VARIABLES
