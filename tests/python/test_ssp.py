@@ -23,7 +23,13 @@ from flexjoint.ssp.run import simulate
 from flexjoint.ssp.systems import LAW_MODES, all_systems
 
 SSP_DIR = DIST_DIR / "ssp"
-PACKAGES = ["FlexibleJointAxis", "FlexibleJointAxisNDC", "FlexibleJointAxisSlidingMode", "FlexibleJointArm2"]
+PACKAGES = [
+    "FlexibleJointAxis",
+    "FlexibleJointAxisNDC",
+    "FlexibleJointAxisSlidingMode",
+    "FlexibleJointArm2",
+    "FlexibleJointArm2ModelBased",
+]
 SUMMARY = REPO_ROOT / "results" / "summary.json"
 
 
@@ -184,6 +190,29 @@ def test_sliding_mode_package_equals_the_combined_controller():
         traj = loop.simulate(rise, r.t[-1], r.h, gains=gains)
     # The reference FMU computes 2π·0.5 = π and Rust's sin/cos: agreement to rounding.
     assert np.max(np.abs(r["plant.theta_l"] - traj.theta_l)) <= 1e-9
+
+
+@pytest.mark.parametrize(
+    "name, feedforward", [("FlexibleJointArm2", "None"), ("FlexibleJointArm2ModelBased", "ModelBased")]
+)
+@pytest.mark.parametrize("layer", ["sgn", "layer"])
+def test_arm_packages_equal_the_combined_arm_controller(name, feedforward, layer, report):
+    """The SSD master against Arm2Loop (hand-wired, FlexibleJointArm2Controller with its
+    `feedforward`): the per-variant FMU and the package's wiring give the same arm motion."""
+    from flexjoint.arm2 import HANGING, Arm2Loop, CosineRise
+
+    pkg = read_package(_path(name))
+    set_name = next(s for s in pkg.parameter_sets if s.endswith(layer))
+    r = simulate(pkg, set_name)
+    gains = {k.split(".", 1)[1]: v for k, v in pkg.parameter_sets[set_name].items() if k.startswith("controller.")}
+    with Arm2Loop(DIST_DIR / "FlexibleJointArm2.fmu", DIST_DIR / "FlexibleJointArm2Controller.fmu") as loop:
+        loop.configure(controller={"feedforward": feedforward})
+        traj = loop.simulate(CosineRise(q0=HANGING, amplitude=(0.6, 0.4)), r.t[-1], r.h, gains=gains)
+    assert not traj.diverged
+    d = max(float(np.max(np.abs(r[f"arm.q{j + 1}"] - traj.q[:, j]))) for j in (0, 1))
+    report(f"{name} {set_name}: SSD master vs Arm2Loop (feedforward = {feedforward}) max |dq| {d:.2e} rad")
+    # The references: Rust's sin/cos of 2π·0.5·t against numpy's of π·t, rounding apart.
+    assert d <= 1e-9
 
 
 # --------------------------------------------------------------------------- bad input

@@ -22,10 +22,17 @@ from conftest import DIST_DIR
 from flexjoint.ssp.read import read_package
 from flexjoint.ssp.run import simulate
 
-PACKAGES = ["FlexibleJointAxis", "FlexibleJointAxisNDC", "FlexibleJointAxisSlidingMode", "FlexibleJointArm2"]
+PACKAGES = [
+    "FlexibleJointAxis",
+    "FlexibleJointAxisNDC",
+    "FlexibleJointAxisSlidingMode",
+    "FlexibleJointArm2",
+    "FlexibleJointArm2ModelBased",
+]
 COUPLING = {"fmpy": "jacobi-zero", "libcosim": "jacobi", "ecos": "jacobi"}
 TOL = 1e-9
-MEASURED = {"FlexibleJointArm2": ("arm.q1", "arm.q2")}
+ARMS = ("FlexibleJointArm2", "FlexibleJointArm2ModelBased")
+MEASURED = dict.fromkeys(ARMS, ("arm.q1", "arm.q2"))
 
 
 def _measured(name: str) -> tuple[str, ...]:
@@ -129,7 +136,7 @@ def test_tool_runs_the_package_with_the_intended_law_and_set(tool, name, set_nam
     # Far from every other law's runs with the same reference, and from the package's other sets.
     others = []
     for other in PACKAGES:
-        if other == name or (other == "FlexibleJointArm2") != (name == "FlexibleJointArm2"):
+        if other == name or (other in ARMS) != (name in ARMS):
             continue
         o_pkg = read_package(DIST_DIR / "ssp" / f"{other}.ssp")
         same_ref = {k: v for k, v in pkg.parameter_sets[set_name].items() if k.startswith("reference")}

@@ -5,6 +5,7 @@
 //! enumerations (docs/ssp.md).
 #![forbid(unsafe_code)]
 
+pub mod arm2;
 pub mod sampled;
 pub mod single_link;
 

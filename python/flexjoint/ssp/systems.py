@@ -15,6 +15,7 @@ REFERENCE = "FlexibleJointReference"
 PLANT = "FlexibleJointPlant"
 ARM = "FlexibleJointArm2"
 ARM_CONTROLLER = "FlexibleJointArm2Controller"
+ARM_MODEL_BASED_CONTROLLER = "FlexibleJointArm2ModelBasedController"
 LAW_FMUS = {
     "ppi": "FlexibleJointPpiController",
     "ndc": "FlexibleJointNdcController",
@@ -202,34 +203,38 @@ def axis_system(law: str, summary: list[dict] | None = None) -> System:
     )
 
 
-def arm_system() -> System:
-    """Spong's 2-link elastic-joint arm with paper 2's controller (feedforward None, the FMU's default:
-    tools that ignore enumerations run it as intended)."""
+def arm_system(model_based: bool = False) -> System:
+    """Spong's 2-link elastic-joint arm with paper 2's controller: FlexibleJointArm2Controller with
+    its default feedforward None (what tools that ignore enumerations run), or the model-based
+    variant as its own FMU (``model_based``)."""
     refs = {**_prefixed("reference1", ARM_RISE[0]), **_prefixed("reference2", ARM_RISE[1])}
+    variant = "with its nominal-model term (eq. 22)" if model_based else "without the model-based term"
     where = (
-        "Paper 2 (Wang, Khing, Soh), eqs. 3-8 for n = 2, with the 2-link study's gains "
+        f"Paper 2 (Wang, Khing, Soh), eqs. 3-8 for n = 2, {variant}, with the 2-link study's gains "
         "(python/flexjoint/sliding_study.py ARM_GAINS: k_p = 100, k_v = 10, gamma0 = 1, K2 = 10) and reference "
         "q1 = -pi/2 + 0.6 (1 - cos pi t), q2 = 0.4 (1 - cos pi t) from the hanging pose, h = 0.1 ms, 2 s"
     )
+    tag = "paper2-arm-model-based" if model_based else "paper2-arm"
     sets = [
         ParameterSet(
-            name="paper2-arm-sgn",
+            name=f"{tag}-sgn",
             description=f"{where}; the pure switching law sgn(s) (phi = 0).",
             values={**refs, **_prefixed("controller", ARM_GAINS)},
             step_size=1e-4,
         ),
         ParameterSet(
-            name="paper2-arm-layer",
+            name=f"{tag}-layer",
             description=f"{where}; the boundary layer phi = {ARM_LAYER:g} rad/s (the study's ARM_LAYER).",
             values={**refs, **_prefixed("controller", {**ARM_GAINS, "phi": ARM_LAYER})},
             step_size=1e-4,
         ),
     ]
+    controller = ARM_MODEL_BASED_CONTROLLER if model_based else ARM_CONTROLLER
     return System(
-        name="FlexibleJointArm2",
+        name="FlexibleJointArm2ModelBased" if model_based else "FlexibleJointArm2",
         description="Two-link arm with elastic joints (paper 2, Spong's model) in closed loop with paper 2's "
-        "variable-structure controller (docs/model.md §3, §4); one reference FMU per joint.",
-        components={"reference1": REFERENCE, "reference2": REFERENCE, "controller": ARM_CONTROLLER, "arm": ARM},
+        f"variable-structure controller {variant} (docs/model.md §3, §4); one reference FMU per joint.",
+        components={"reference1": REFERENCE, "reference2": REFERENCE, "controller": controller, "arm": ARM},
         connections=ARM_CONNECTIONS,
         parameter_sets=sets,
         stop_time=2.0,
@@ -238,4 +243,4 @@ def arm_system() -> System:
 
 
 def all_systems(summary: list[dict] | None = None) -> list[System]:
-    return [*(axis_system(law, summary) for law in LAW_FMUS), arm_system()]
+    return [*(axis_system(law, summary) for law in LAW_FMUS), arm_system(), arm_system(model_based=True)]
