@@ -19,11 +19,10 @@ import time
 import zipfile
 from pathlib import Path
 
-from .master import DIST, ROOT, ClosedLoop
+from .master import ClosedLoop
 from .paper import NDC, TABLE_2
+from .paths import CONTROLLER_FMU, PLANT_FMU, ROOT
 from .references import Step
-
-PLANT_FMU, CONTROLLER_FMU = DIST / "FlexibleJointPlant.fmu", DIST / "FlexibleJointController.fmu"
 
 
 def _time(fn) -> float:
@@ -50,16 +49,10 @@ def benchmark(
             for reuse, loop in loops.items():
                 runs[reuse].append(_time(lambda loop=loop: loop.simulate(Step(1.0), horizon, h, TABLE_2[NDC])))
         state, reset = loops["state"], loops["reset"]
-        saved = state._states
-
-        def restore():
-            state.plant.set_state(saved[0], 0.0)
-            state.controller.set_state(saved[1], 0.0)
-
         back = {"state": [], "reset": []}
         for _ in range(restore_reps):
-            back["state"].append(_time(restore))
-            back["reset"].append(_time(reset._initialize))
+            back["state"].append(_time(state.cosim.restore))
+            back["reset"].append(_time(reset.cosim.reinitialize))
         used = state.engine
     finally:
         for loop in loops.values():
