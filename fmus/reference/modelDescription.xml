@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlexibleJointReference" guid="{bbc83ebf-14ee-23de-aea7-4f11d65690ab}" description="Reference trajectory: offset plus step, sine and (1 - cos) profiles from a start time, with its velocity and acceleration" generationTool="fmu-framework 0.1.0 (Rust)" version="0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="FlexibleJointReference" guid="{e31e7894-a0dd-a5ca-c1c4-38426b2ff5d6}" description="Reference trajectory: offset plus step, sine and (1 - cos) profiles from a start time, with its velocity and acceleration" generationTool="fmu-framework 0.1.0 (Rust)" version="0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="FlexibleJointReference" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -59,19 +59,19 @@
       <Real declaredType="AngularAcceleration" unit="rad/s2"/>
     </ScalarVariable>
     <!-- index 4 -->
-    <ScalarVariable name="offset" valueReference="3" description="Value of theta_ref before start_time, to which the profiles add" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="offset" valueReference="3" description="Value of theta_ref before t_start, to which the profiles add" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Angle" unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 5 -->
-    <ScalarVariable name="step_amplitude" valueReference="4" description="Step of this height at start_time" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="step_amplitude" valueReference="4" description="Step of this height at t_start" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Angle" unit="rad" start="1.0"/>
     </ScalarVariable>
     <!-- index 6 -->
-    <ScalarVariable name="sine_amplitude" valueReference="5" description="Amplitude A of A sin(2 pi f (t - start_time))" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="sine_amplitude" valueReference="5" description="Amplitude A of A sin(2 pi f (t - t_start))" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Angle" unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 7 -->
-    <ScalarVariable name="cosine_amplitude" valueReference="6" description="Amplitude A of the smooth rise A (1 - cos(2 pi f (t - start_time)))" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="cosine_amplitude" valueReference="6" description="Amplitude A of the smooth rise A (1 - cos(2 pi f (t - t_start)))" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Angle" unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 8 -->
@@ -79,7 +79,7 @@
       <Real declaredType="Frequency" unit="Hz" start="1.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 9 -->
-    <ScalarVariable name="start_time" valueReference="8" description="Time t0 at which the profiles start (on at t = t0)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="t_start" valueReference="8" description="Time t_start at which the profiles start (on at t = t_start)" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" start="0.0"/>
     </ScalarVariable>
   </ModelVariables>

@@ -1,6 +1,8 @@
 """Command line: simulate one experiment, tune one controller, analyse stability, reproduce paper 1.
 
     python -m flexjoint simulate  --controller ndc --experiment step [--gains Kp=10,Ki=2] [--csv F]
+    python -m flexjoint simulate  --ssp dist/ssp/FlexibleJointAxis.ssp [--parameter-set paper1-table2-ppi]
+                                  [--coupling jacobi]
     python -m flexjoint tune      --controller ppi --experiment sine --start generic [--stability-aware]
     python -m flexjoint stability --controller ndc --gains-from table3 --experiment sine
     python -m flexjoint bench     [--reproduction] [--no-rust] [--no-libcosim] [--reuse]
@@ -87,7 +89,33 @@ def _print_json(obj) -> None:
     print(json.dumps(json_clean(obj), indent=1))
 
 
+def cmd_simulate_ssp(a) -> int:
+    """The loop of an SSP package, wired from its SSD (docs/ssp.md): CSV + PNG, and the SSE."""
+    import numpy as np
+
+    from .ssp.fmu_info import SspError
+    from .ssp.output import write_outputs
+    from .ssp.run import simulate
+
+    try:
+        r = simulate(a.ssp, a.parameter_set, a.coupling, a.h_given, a.horizon, a.engine)
+    except SspError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    paths = write_outputs(r, a.ssp, Path(a.out))
+    out = {"package": str(a.ssp), "parameter_set": r.parameter_set, "coupling": r.coupling, "h": r.h,
+           "stop_time": float(r.t[-1]), "files": [str(p) for p in paths]}  # fmt: skip
+    pairs = [("reference.theta_ref", "plant.theta_l")] + [(f"reference{j}.theta_ref", f"arm.q{j}") for j in (1, 2)]
+    for ref, y in pairs:
+        if ref in r.columns and y in r.columns:
+            out[f"sse_{y}"] = float(np.sum((r[ref][1:] - r[y][1:]) ** 2))
+    _print_json(out)
+    return 0
+
+
 def cmd_simulate(a) -> int:
+    if a.ssp is not None:
+        return cmd_simulate_ssp(a)
     from .reproduce import evaluate
 
     exp = _exp(a)
@@ -182,6 +210,17 @@ def parser() -> argparse.ArgumentParser:
     _experiment_options(s)
     s.add_argument("--csv", help="write the trajectory here")
     s.add_argument("--long-factor", type=float, default=10.0, help="long run = factor × horizon (0: skip)")
+    g = s.add_argument_group("SSP package (docs/ssp.md): the loop, parameters and experiment from its SSD")
+    g.add_argument("--ssp", type=Path, help="an .ssp package, e.g. dist/ssp/FlexibleJointAxis.ssp")
+    g.add_argument("--parameter-set", help="a set in its resources/ (default: the one the SSD binds)")
+    g.add_argument(
+        "--coupling",
+        choices=("gauss-seidel", "jacobi", "jacobi-zero"),
+        default="gauss-seidel",
+        help="gauss-seidel: this master, OMSimulator; jacobi: libcosim, Ecos; jacobi-zero: fmpy",
+    )
+    g.add_argument("--step", dest="h_given", type=float, help="communication step (default: the set's)")
+    g.add_argument("--out", default="results/ssp", help="directory of the CSV and PNG (default results/ssp)")
     _engine_option(s)
     s.set_defaults(func=cmd_simulate)
 

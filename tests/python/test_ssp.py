@@ -303,3 +303,62 @@ def test_an_unknown_parameter_set_or_coupling_is_named():
         simulate(_path("FlexibleJointAxis"), "paper1-table9-ppi")
     with pytest.raises(SspError, match="coupling 'relaxed'"):
         simulate(_path("FlexibleJointAxis"), coupling="relaxed")
+
+
+# --------------------------------------------------------------------------- the master reads the SSD
+
+
+@pytest.mark.parametrize("name", PACKAGES)
+def test_the_masters_wiring_is_read_from_the_ssd(name):
+    from flexjoint.cosim import ARM2, SINGLE_LINK
+    from flexjoint.ssp.loop import roles, wiring
+
+    pkg = read_package(_path(name))
+    sources, controller, plant = roles(pkg)
+    w, feeds = wiring(pkg)
+    arm = "Arm2" in name
+    assert controller == "controller" and plant == ("arm" if arm else "plant")
+    assert sources == (["reference1", "reference2"] if arm else ["reference"])
+    hand = ARM2 if arm else SINGLE_LINK  # the wirings the project's loops had before the SSD
+    assert set(w.reference) == set(hand.reference) and set(w.measured) == set(hand.measured)
+    assert set(w.command) == set(hand.command) and set(hand.logged) <= set(w.logged)
+    assert all(feeds[r][0] in sources for r in w.reference)
+
+
+@pytest.mark.parametrize("name", PACKAGES)
+def test_gauss_seidel_engine_equals_stepping_every_component(name):
+    """GaussSeidel with the SSD's wiring (the reference FMUs evaluated over the grid first) against
+    the generic loop that steps every component of the SSD: the same numbers, to the bit."""
+    pkg = read_package(_path(name))
+    for engine in ("native", "python"):
+        a = simulate(pkg, engine=engine)
+        b = simulate(pkg, engine="generic")
+        assert sorted(a.columns) == sorted(b.columns)
+        for column in a.columns:
+            np.testing.assert_array_equal(a[column], b[column], err_msg=f"{engine}: {column}")
+
+
+def test_cli_simulates_a_package_and_writes_csv_and_png(tmp_path):
+    import subprocess
+    import sys
+
+    out = {}
+    for coupling in ("gauss-seidel", "jacobi"):
+        done = subprocess.run(
+            [sys.executable, "-m", "flexjoint", "simulate", "--ssp", str(_path("FlexibleJointAxis")),
+             "--parameter-set", "paper1-table2-ppi", "--coupling", coupling, "--out", str(tmp_path)],
+            capture_output=True, text=True, cwd=REPO_ROOT,
+        )  # fmt: skip
+        assert done.returncode == 0, done.stderr
+        out[coupling] = json.loads(done.stdout)
+        for f in out[coupling]["files"]:
+            assert Path(f).stat().st_size > 0
+    assert round(out["gauss-seidel"]["sse_plant.theta_l"], 2) == 29.62
+    lines = Path(out["jacobi"]["files"][0]).read_text().splitlines()
+    assert "plant.theta_l" in lines[0].split(",") and len(lines) == 1 + 2001
+    assert out["jacobi"]["sse_plant.theta_l"] > out["gauss-seidel"]["sse_plant.theta_l"] + 0.01
+    bad = subprocess.run(
+        [sys.executable, "-m", "flexjoint", "simulate", "--ssp", str(tmp_path / "none.ssp")],
+        capture_output=True, text=True, cwd=REPO_ROOT,
+    )  # fmt: skip
+    assert bad.returncode == 2 and "none.ssp: no such SSP package" in bad.stderr

@@ -1,4 +1,5 @@
-//! The profile. With τ = t − t0 and ω = 2πf, for t ≥ t0:
+//! The profile. With τ = t − t0 (the parameter `t_start`, not FMI's startTime) and ω = 2πf,
+//! for t ≥ t0:
 //!
 //! ```text
 //! θ_ref = offset + A_step + A_sin·sin ωτ + A_cos·(1 − cos ωτ)

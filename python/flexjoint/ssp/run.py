@@ -68,9 +68,14 @@ def simulate(
     coupling: str = "gauss-seidel",
     h: float | None = None,
     stop_time: float | None = None,
+    engine: str | None = None,
 ) -> Result:
     """Runs ``package`` with the named parameter set (default: the one the SSD binds), over the
-    stop time and step the set was made for unless given."""
+    stop time and step the set was made for unless given.
+
+    Gauss-Seidel runs through the project's master, cosim.GaussSeidel, with the wiring read from
+    the SSD (loop.py; ``engine`` "native" or "python" as there). ``engine="generic"``, and the
+    Jacobi schemes, step every component of the SSD here instead."""
     from fmpy import extract
     from fmpy.fmi2 import FMU2Slave
 
@@ -85,6 +90,14 @@ def simulate(
     stop = stop_time if stop_time is not None else (set_stop or pkg.stop_time or 1.0)
     n = int(round((stop - pkg.start_time) / h))
     t0 = pkg.start_time
+    if engine not in (None, "native", "python", "auto", "generic"):
+        raise SspError(f"engine {engine!r}: native, python, auto or generic")
+    if coupling == "gauss-seidel" and engine != "generic":
+        from .loop import gauss_seidel
+
+        t, columns = gauss_seidel(pkg, name, h, n, engine)
+        wanted = {f"{c}.{v}" for c, v in (conn.start for conn in pkg.connections)}
+        return Result(t, {k: v for k, v in sorted(columns.items()) if k in wanted}, name or "", coupling, h)
     tmp = Path(tempfile.mkdtemp(prefix="flexjoint-ssp-"))
     slaves: dict[str, FMU2Slave] = {}
     try:

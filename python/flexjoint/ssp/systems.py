@@ -91,7 +91,7 @@ TABLE_3 = {
     "ndc": {"Kp": 10.26, "Ki": 2.09e-8, "Kd": -6.02e-2, "Kn": 8.74e-2, "beta": -299.92},
 }
 STEP = {"offset": 0.0, "step_amplitude": 1.0, "sine_amplitude": 0.0, "cosine_amplitude": 0.0, "frequency": 1.0,
-        "start_time": 0.0}  # fmt: skip
+        "t_start": 0.0}  # fmt: skip
 SINE = {**STEP, "step_amplitude": 0.0, "sine_amplitude": 1.0, "frequency": 1.0}
 # The sliding-mode study (python/flexjoint/sliding_study.py): θ_ref = A(1 − cos πt), h = 0.1 ms.
 LINK_RISE = {**STEP, "step_amplitude": 0.0, "cosine_amplitude": 0.5, "frequency": 0.5}
