@@ -198,6 +198,19 @@ def cmd_reproduce(a) -> int:
     s = Settings.quick(**given) if quick else Settings(**given)
     timing = reproduce(s)
     print(f"report: {Path(s.out) / 'report.md'}  (wall time {timing['total_wall_s']:.1f} s)")
+    # The SSP packages again, now with the tuned-<experiment>-<law> sets of this reproduction
+    # (docs/ssp.md); only for the full run's summary, in dist/ssp/ where the build put them.
+    summary = Path(s.out) / "summary.json"
+    if not quick and summary.is_file():
+        from .paths import DIST
+        from .ssp.fmu_info import SspError
+        from .ssp.write import build_all
+
+        try:
+            for path in build_all(DIST, DIST / "ssp", summary):
+                print(f"ssp package: {path}")
+        except SspError as e:  # e.g. the FMUs not built: the reproduction itself is done
+            print(f"ssp packages not written: {e}", file=sys.stderr)
     return 0
 
 
