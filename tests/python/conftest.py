@@ -5,8 +5,10 @@ The test command builds dist/ first, so a missing FMU is a failure (never a skip
 
 Which FMUs there are is read from the FMU crates' own registration, the
 ``[package.metadata.fmu]`` table of their Cargo.toml (``cargo metadata --no-deps``): the model
-identifier is the name of the crate's cdylib target, ``kind`` is "plant" or "controller",
-``partner`` the FMU it is coupled with in closed loops. The generic tests are parametrized over
+identifier is the name of the crate's cdylib target, ``kind`` is "plant", "controller" or
+"source" (a signal generator, the reference FMU), ``partner`` the FMU a plant or controller is
+coupled with in closed loops (a plant names its combined controller; several controllers may name
+the same plant). The generic tests are parametrized over
 ``FMUS``; finding none is a failure of each of them, never zero tests.
 
 ``fmu_path(identifier)`` is dist/<identifier>.fmu, or the file named by the environment variable
@@ -76,8 +78,8 @@ class FmuEntry:
     """One FMU as its crate registers it."""
 
     identifier: str  # the model identifier: the crate's cdylib target
-    kind: str  # "plant" or "controller"
-    partner: str  # the identifier of the FMU it is coupled with in closed loops
+    kind: str  # "plant", "controller" or "source"
+    partner: str | None  # the identifier of the FMU it is coupled with in closed loops (None: a source)
     package: str  # the Cargo package
     crate_dir: pathlib.Path  # the folder of its Cargo.toml
 
@@ -97,8 +99,12 @@ def parse_fmu_registrations(metadata: dict) -> list[FmuEntry]:
         if len(libs) != 1:
             raise ValueError(f"package {name}: [package.metadata.fmu] needs exactly one cdylib target, found {libs}")
         kind, partner = table.get("kind"), table.get("partner")
-        if kind not in ("plant", "controller") or not isinstance(partner, str) or not partner:
-            raise ValueError(f"package {name}: [package.metadata.fmu] needs kind = plant|controller and a partner")
+        if kind == "source" and partner is None:
+            pass  # a signal generator (the reference FMU): in a loop, but no one's partner
+        elif kind not in ("plant", "controller") or not isinstance(partner, str) or not partner:
+            raise ValueError(
+                f"package {name}: [package.metadata.fmu] needs kind = plant|controller and a partner, or kind = source"
+            )
         crate_dir = pathlib.Path(package.get("manifest_path", "Cargo.toml")).parent
         out.append(FmuEntry(libs[0], kind, partner, name, crate_dir))
     return sorted(out, key=lambda e: e.identifier)

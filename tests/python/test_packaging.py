@@ -40,11 +40,17 @@ def test_the_fmus_are_discovered_from_their_crates():
 @pytest.mark.parametrize("identifier", each_fmu())
 def test_every_fmu_has_a_partner_of_the_other_kind(identifier):
     """Closed loops pair a plant with its controller: the partner is registered, of the other kind,
-    and names this FMU back."""
+    and names this FMU back; a per-law controller (docs/ssp.md) names the plant, whose partner is
+    then a controller of that same plant. A source (the reference FMU) is no one's partner."""
     entry = registered(identifier)
+    if entry.kind == "source":
+        assert entry.partner is None
+        return
     partner = registered(entry.partner)
     assert {entry.kind, partner.kind} == {"plant", "controller"}
-    assert partner.partner == identifier
+    assert partner.partner == identifier or (
+        entry.kind == "controller" and registered(partner.partner).partner == partner.identifier
+    )
 
 
 def _package(name: str, lib: str | None, fmu: dict | None, key: str = "crate_types") -> dict:
@@ -82,6 +88,8 @@ def test_registrations_are_read_from_cargo_metadata():
         parse_fmu_registrations({"packages": [_package("x", "X", {"kind": "robot", "partner": "Y"})]})
     with pytest.raises(ValueError, match="and a partner"):
         parse_fmu_registrations({"packages": [_package("x", "X", {"kind": "plant"})]})
+    source = parse_fmu_registrations({"packages": [_package("r", "Ref", {"kind": "source"})]})
+    assert [(e.identifier, e.kind, e.partner) for e in source] == [("Ref", "source", None)]
 
 
 def test_finding_no_fmu_fails_the_generic_tests(monkeypatch):
