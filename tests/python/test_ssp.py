@@ -278,6 +278,9 @@ def test_bad_input_is_refused_before_any_simulation_naming_the_culprit(edit, cul
         raise AssertionError("an FMU was loaded before the package was checked")
 
     monkeypatch.setattr(fmpy.fmi2.FMU2Slave, "instantiate", no_fmu)
+    import flexjoint.fmu
+
+    monkeypatch.setattr(flexjoint.fmu.Slave, "__init__", no_fmu)
     with pytest.raises(SspError) as error:
         simulate(bad)
     for part in culprit:
