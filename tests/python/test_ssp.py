@@ -365,3 +365,33 @@ def test_cli_simulates_a_package_and_writes_csv_and_png(tmp_path):
         capture_output=True, text=True, cwd=REPO_ROOT,
     )  # fmt: skip
     assert bad.returncode == 2 and "none.ssp: no such SSP package" in bad.stderr
+
+
+def test_tuned_sets_take_the_best_verified_stable_tuned_row_of_the_main_experiments():
+    from flexjoint.ssp.systems import tuned_sets
+
+    settings = {"kind": "step", "amplitude": 1.0, "horizon": 2.0, "h": 1e-3, "C": 0.0, "m_link": 0.0,
+                "velocity_feedback": "Motor", "extra_plant": {}}  # fmt: skip
+
+    def row(id_, sse, stable=True, gain_set="nm-paper-stable", **changes):
+        s = {**settings, **changes}
+        fields = {"id": id_, "controller": "CascadePPI", "experiment": s["kind"], "gains": {"kpp": sse}}
+        return {**fields, "h": s["h"], "sse": sse, "stable": stable, "gain_set": gain_set, "settings": s,
+                "run_error": None, "group": "main"}  # fmt: skip
+
+    rows = [
+        row("paper", 1.0, gain_set="paper"),  # not tuned
+        row("unstable", 2.0, stable=False),  # lowest tuned SSE, but not verified stable
+        row("damped", 2.5, C=0.01),  # another plant
+        row("link", 2.6, velocity_feedback="Link"),  # the per-law P-PI closes on the motor
+        row("best", 3.0),
+        row("worse", 4.0),
+        row("sine", 5.0, kind="sine", frequency=2.0, horizon=4.0, amplitude=0.5),
+    ]
+    sets = {s.name: s for s in tuned_sets(rows, "ppi")}
+    assert set(sets) == {"tuned-step-ppi", "tuned-sine-ppi"}
+    assert "(best)" in sets["tuned-step-ppi"].description and sets["tuned-step-ppi"].values["controller.kpp"] == 3.0
+    sine = sets["tuned-sine-ppi"]
+    assert sine.stop_time == 4.0 and sine.values["reference.frequency"] == 2.0
+    assert sine.values["reference.sine_amplitude"] == 0.5 and sine.values["reference.step_amplitude"] == 0.0
+    assert tuned_sets(rows, "ndc") == []
