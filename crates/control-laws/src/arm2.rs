@@ -1,5 +1,6 @@
-//! Paper 2's law for the 2-link arm (eqs. 3–8 and 22, n = 2), for the per-variant FMU
-//! `FlexibleJointArm2ModelBasedController`:
+//! Paper 2's law for the 2-link arm (eqs. 3–8 and 22, n = 2), shared by
+//! `FlexibleJointArm2Controller` (whose `feedforward` enumeration chooses the bracket) and the
+//! per-variant FMU `FlexibleJointArm2ModelBasedController`:
 //!
 //! ```text
 //! e = q_ref − q,  x = (e, e'),  α = k_p / k_v,  s = α e + e'   (per joint)
@@ -7,10 +8,6 @@
 //! u_s = k_p e + k_v e' + v  [+ (M̂(q) + Ĵ)(q_ref'' + α e') + Ĉ(q, q')(q_ref' + α e) + ĝ(q)]
 //! u   = u_s − K2 (θ' − q')
 //! ```
-//!
-//! The same arithmetic, in the same order, as `FlexibleJointArm2Controller` (fmus/arm2-controller),
-//! whose `feedforward` enumeration chooses the bracket; tests/python/test_ssp.py compares the two
-//! FMUs in closed loop bit for bit. (That crate keeps its own copy until it is switched to this one.)
 
 use nalgebra::Vector2;
 use physics::arm2::ArmParams;

@@ -11,10 +11,10 @@
 //! nominal parameters `*_hat`. The controller is static: `tau_m` follows the inputs at each
 //! communication point (direct feedthrough); fmi2DoStep has no state to advance.
 
+pub use control_laws::arm2::{self, Gains, Inputs};
 use fmu_framework::{DefaultExperiment, Model};
 use nalgebra::Vector2;
 use physics::arm2::ArmParams;
-use physics::sliding;
 
 fmu_framework::fmi_enum! {
     /// Whether the law adds its nominal-model term (the fixed parameter `feedforward`).
@@ -22,31 +22,6 @@ fmu_framework::fmi_enum! {
         None = 1 => "PD + switching term + fast-mode damping only (paper 2, eqs. 3-8)",
         ModelBased = 2 => "Adds the nominal-model term of paper 2, eq. 22",
     }
-}
-
-/// Inputs at one sampling instant.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Inputs {
-    pub q_ref: [f64; 2],
-    pub dq_ref: [f64; 2],
-    pub ddq_ref: [f64; 2],
-    pub q: [f64; 2],
-    pub dq: [f64; 2],
-    pub dtheta: [f64; 2],
-}
-
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Gains {
-    pub kp: f64,
-    pub kv: f64,
-    pub gamma: [f64; 3],
-    pub phi: f64,
-    pub k2: f64,
-}
-
-impl Gains {
-    /// This project's defaults for the 2-link arm.
-    pub const DEFAULT: Gains = Gains { kp: 100.0, kv: 10.0, gamma: [1.0, 0.0, 0.0], phi: 0.0, k2: 10.0 };
 }
 
 #[derive(Clone, Debug)]
@@ -70,33 +45,15 @@ impl Default for Arm2Controller {
     }
 }
 
-fn v2(a: [f64; 2]) -> Vector2<f64> {
-    Vector2::new(a[0], a[1])
-}
-
 impl Arm2Controller {
-    /// Motor torques for the current inputs.
+    /// Motor torques for the current inputs: the shared law (crates/control-laws), with the
+    /// model-based term when `feedforward` asks for it.
     pub fn torques(&self) -> Vector2<f64> {
-        let (g, i) = (&self.gains, &self.input);
-        let (q, dq) = (v2(i.q), v2(i.dq));
-        let e = v2(i.q_ref) - q;
-        let de = v2(i.dq_ref) - dq;
-        let alpha = g.kp / g.kv;
-        let s = alpha * e + de;
-        let norm = e.abs().sum() + de.abs().sum();
-        let rho = g.gamma[0] + g.gamma[1] * norm + g.gamma[2] * norm * norm;
-        let v = s.map(|si| sliding::switching(si, g.phi) * rho);
-        let mut u_s = g.kp * e + g.kv * de + v;
-        match self.feedforward {
-            Feedforward::None => {}
-            Feedforward::ModelBased => {
-                let n = &self.nominal;
-                u_s += (n.inertia(&q) + n.rotor_inertia()) * (v2(i.ddq_ref) + alpha * de)
-                    + n.coriolis_matrix(&q, &dq) * (v2(i.dq_ref) + alpha * e)
-                    + n.gravity(&q);
-            }
-        }
-        u_s - g.k2 * (v2(i.dtheta) - dq)
+        let nominal = match self.feedforward {
+            Feedforward::None => None,
+            Feedforward::ModelBased => Some(&self.nominal),
+        };
+        arm2::torques(&self.gains, &self.input, nominal)
     }
 }
 
