@@ -46,7 +46,7 @@ use std::ptr::{null, null_mut};
 use std::sync::{Arc, OnceLock};
 
 use common::{blob_phase, blob_time, standard_allows, Fmu, Log, LogRecord, Phase};
-use fmu_framework::ffi::*;
+use fmu_framework::fmi2::ffi::*;
 
 pub const SINGLE_LINK: [&str; 2] = [common::PLANT, common::CONTROLLER];
 pub const ARM2: [&str; 2] = [common::ARM2, common::ARM2_CONTROLLER];

@@ -10,7 +10,7 @@ use crate::logging::{Category, Logger, Num};
 use crate::model::{Experiment, Model, ModelError};
 use crate::ode::{Ode, Seed};
 use crate::state_blob;
-use crate::state_machine::{Call, Interface, Phase};
+use crate::state_machine::{Interface, Phase, Rules};
 use crate::variables::{Access, Causality, Field, Scalar, Variability, Variable};
 
 /// An error of one FMI call: logged, answered with fmi2Error.
@@ -132,8 +132,8 @@ impl<M: Model> Instance<M> {
         self.core.interface
     }
 
-    /// Checks that `call` is legal now.
-    pub fn check_phase(&self, call: Call) -> CallResult {
+    /// Checks that `call` is legal now, by its version's table.
+    pub fn check_phase(&self, call: impl Rules) -> CallResult {
         let interface = self.core.interface;
         if call.allows(interface, self.core.phase) {
             Ok(())

@@ -1,8 +1,9 @@
-//! Messages to the importer's logger callback.
+//! Messages to the importer's logger: the categories, the debug-logging switches and the
+//! number format, common to every FMI version. How a message reaches the importer (FMI 2.0's
+//! variadic printf-style callback, FMI 3.0's logMessage) is the version's [`Sink`].
 
-use std::ffi::{c_char, CStr, CString};
-
-use crate::ffi::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Error, fmi2OK, fmi2Status, fmi2Warning};
+use std::ffi::CStr;
+use std::sync::Arc;
 
 /// The log categories an FMU built on this framework declares (`LogCategories`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -34,44 +35,33 @@ impl Category {
         }
     }
 
-    fn status(self) -> fmi2Status {
-        match self {
-            Category::Error => fmi2Error,
-            Category::Warning => fmi2Warning,
-            Category::Calls => fmi2OK,
-        }
-    }
-
     fn bit(self) -> u32 {
         1 << (self as u32)
     }
 }
 
-/// The importer's logger, with the instance name copied at fmi2Instantiate.
+/// The importer's callback as a version calls it, with what it copied at instantiation
+/// (environment, instance name). Shared with the registry of live instances, which reports
+/// through it about pointers that are no instance.
+pub trait Sink: Send + Sync {
+    /// Hands one message to the importer.
+    fn emit(&self, category: Category, message: &str);
+}
+
+/// The importer's logger of one instance; no sink if the importer gave no callback.
 pub struct Logger {
-    callback: fmi2CallbackLogger,
-    environment: fmi2ComponentEnvironment,
-    instance_name: CString,
+    sink: Option<Arc<dyn Sink>>,
     logging_on: bool,
     enabled: u32,
 }
 
 impl Logger {
-    pub fn new(
-        callback: fmi2CallbackLogger,
-        environment: fmi2ComponentEnvironment,
-        instance_name: CString,
-        logging_on: bool,
-    ) -> Self {
+    pub fn new(sink: Option<Arc<dyn Sink>>, logging_on: bool) -> Self {
         let all = Category::ALL.iter().fold(0, |m, c| m | c.bit());
-        Logger { callback, environment, instance_name, logging_on, enabled: all }
+        Logger { sink, logging_on, enabled: all }
     }
 
-    pub fn instance_name(&self) -> &str {
-        self.instance_name.to_str().unwrap_or("?")
-    }
-
-    /// fmi2SetDebugLogging: on with no categories enables all of them, on with categories only
+    /// fmi2SetDebugLogging / fmi3SetDebugLogging: on with no categories enables all of them, on with categories only
     /// those; unknown names are rejected before anything changes.
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&CStr]) -> Result<(), String> {
         let all = Category::ALL.iter().fold(0, |m, c| m | c.bit());
@@ -99,7 +89,7 @@ impl Logger {
 
     /// Whether a message of this category would reach the importer (errors always do).
     pub fn wants(&self, category: Category) -> bool {
-        self.callback.is_some() && self.enabled_for(category)
+        self.sink.is_some() && self.enabled_for(category)
     }
 
     fn enabled_for(&self, category: Category) -> bool {
@@ -107,17 +97,12 @@ impl Logger {
     }
 
     pub fn log(&self, category: Category, message: &str) {
-        if !self.wants(category) {
+        if !self.enabled_for(category) {
             return;
         }
-        let Some(callback) = self.callback else { return };
-        let text = printf_safe(message);
-        let name: *const c_char = self.instance_name.as_ptr();
-        // SAFETY: `callback` is the logger the importer gave to fmi2Instantiate, called with the
-        // signature of fmi2CallbackLogger; the environment is passed back untouched; the three
-        // strings are NUL-terminated and owned by us until the call returns; the message has no
-        // unescaped '%', so a printf-style logger reads no variadic argument.
-        unsafe { callback(self.environment, name, category.status(), category.name().as_ptr(), text.as_ptr()) };
+        if let Some(sink) = &self.sink {
+            sink.emit(category, message);
+        }
     }
 }
 
@@ -137,20 +122,12 @@ impl std::fmt::Display for Num {
     }
 }
 
-/// The message is the logger's printf format: '%' is doubled, and NUL (which C strings cannot
-/// hold) is dropped.
-fn printf_safe(message: &str) -> CString {
-    let escaped: String =
-        message.chars().filter(|&c| c != '\0').flat_map(|c| (c == '%').then_some('%').into_iter().chain([c])).collect();
-    CString::new(escaped).expect("NUL was removed")
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
     fn logger(on: bool) -> Logger {
-        Logger::new(None, std::ptr::null_mut(), c"test".to_owned(), on)
+        Logger::new(None, on)
     }
 
     #[test]
@@ -184,11 +161,6 @@ mod tests {
         for x in [1e300, 1.5e-7, 0.1, 123456.789, f64::MIN_POSITIVE] {
             assert_eq!(shown(x).parse::<f64>().unwrap(), x, "round trip");
         }
-    }
-
-    #[test]
-    fn messages_are_safe_printf_formats() {
-        assert_eq!(printf_safe("100% of %s\0!").as_bytes(), b"100%% of %%s!");
     }
 
     #[test]

@@ -1,18 +1,20 @@
-//! The FMI 2.0 state machines of Co-Simulation and Model Exchange as one table (FMI 2.0.4,
-//! section 4.2.4 for Co-Simulation and section 3.2.3 for Model Exchange).
+//! The phases of an instance, common to every FMI version, and the contract of a version's
+//! table of calls ([`Rules`]).
 //!
-//! An instance serves one interface, the fmuType it was instantiated with ([`Interface`]); the
-//! table gives, for each call and interface, the phases in which the standard allows it. The
-//! phases of the two machines are disjoint except for the common ones (instantiated,
-//! initialization mode, terminated, error), so one [`Phase`] enum serves both: StepComplete
-//! is reached only by a Co-Simulation instance, EventMode and ContinuousTimeMode only by a
-//! Model Exchange one.
+//! The phase is part of the simulation (an FMU state stores it, the safe instance layer decides
+//! with it which variables may change), so it lives in the core; which function is legal in
+//! which phase is the standard's, so each version's table lives beside its C layer
+//! (`fmi2::state_machine`). The phases of FMI 2.0 and 3.0 that this framework can reach are the
+//! same: StepComplete is FMI 3.0's Step Mode, EventMode and ContinuousTimeMode are Model
+//! Exchange's in both; a Co-Simulation instance never enters EventMode (no event mode is
+//! declared), and configuration modes need structural parameters, which no model has.
 //!
-//! doStep here is synchronous and never answers fmi2Discard or fmi2Pending, so the states
-//! stepInProgress, stepFailed and stepCanceled cannot be reached; a failed step goes to
-//! `Error`. No function answers fmi2Fatal: a caught panic is an error of this instance only.
+//! Steps are synchronous and never answer Discard or Pending, so stepInProgress, stepFailed
+//! and stepCanceled cannot be reached; a failed step goes to `Error`. No function answers
+//! Fatal: a caught panic is an error of this instance only.
 
-/// The interface an instance serves: the fmuType given to fmi2Instantiate.
+/// The interface an instance serves: the fmuType given to fmi2Instantiate (in FMI 3.0, the
+/// fmi3Instantiate* function called).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Interface {
     CoSimulation,
@@ -82,7 +84,7 @@ impl Phase {
         Phase::Error,
     ];
 
-    const fn bit(self) -> u8 {
+    pub const fn bit(self) -> u8 {
         1 << self as u8
     }
 
@@ -105,45 +107,8 @@ impl Phase {
     }
 }
 
-/// An FMI function that takes an instance.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Call {
-    SetDebugLogging,
-    FreeInstance,
-    SetupExperiment,
-    EnterInitializationMode,
-    ExitInitializationMode,
-    Terminate,
-    Reset,
-    Get,
-    SetReal,
-    SetInteger,
-    SetBoolean,
-    SetString,
-    FmuState,
-    GetDirectionalDerivative,
-    SetRealInputDerivatives,
-    GetRealOutputDerivatives,
-    DoStep,
-    CancelStep,
-    GetStatus,
-    // Model Exchange (FMI 2.0.4, section 3.2.2).
-    EnterEventMode,
-    NewDiscreteStates,
-    EnterContinuousTimeMode,
-    CompletedIntegratorStep,
-    SetTime,
-    SetContinuousStates,
-    GetEventIndicators,
-    GetContinuousStates,
-    GetDerivatives,
-    GetNominalsOfContinuousStates,
-}
-
-use Interface::*;
-use Phase::*;
-
-const fn mask(phases: &[Phase]) -> u8 {
+/// The bit set of `phases`, for a version's table.
+pub const fn mask(phases: &[Phase]) -> u8 {
     let mut m = 0;
     let mut i = 0;
     while i < phases.len() {
@@ -153,87 +118,17 @@ const fn mask(phases: &[Phase]) -> u8 {
     m
 }
 
-const EVERY: u8 = mask(&Phase::ALL);
-const CS_READABLE: u8 = mask(&[InitializationMode, StepComplete, Terminated, Error]);
-const ME_READABLE: u8 = mask(&[InitializationMode, EventMode, ContinuousTimeMode, Terminated, Error]);
-
-impl Call {
-    /// The phases in which the standard allows this call for an instance of `interface`; 0 for
-    /// a function of the other interface.
-    const fn allowed(self, interface: Interface) -> u8 {
-        match (self, interface) {
-            (Call::SetDebugLogging | Call::FreeInstance | Call::Reset | Call::FmuState, _) => EVERY,
-            (Call::SetupExperiment | Call::EnterInitializationMode, _) => mask(&[Instantiated]),
-            // Co-Simulation continues in StepComplete, Model Exchange in EventMode.
-            (Call::ExitInitializationMode, _) => mask(&[InitializationMode]),
-            (Call::Terminate, CoSimulation) => mask(&[StepComplete]),
-            (Call::Terminate, ModelExchange) => mask(&[EventMode, ContinuousTimeMode]),
-            (Call::Get | Call::GetDirectionalDerivative, CoSimulation) => CS_READABLE,
-            (Call::Get | Call::GetDirectionalDerivative, ModelExchange) => ME_READABLE,
-            // Which variables may be set in which phase is checked per variable (instance.rs).
-            (Call::SetReal | Call::SetInteger | Call::SetBoolean | Call::SetString, CoSimulation) => {
-                mask(&[Instantiated, InitializationMode, StepComplete])
-            }
-            // In continuous-time mode only continuous Real inputs may change (FMI 2.0.4 §3.2.3:
-            // the other setters have no entry in that column).
-            (Call::SetReal, ModelExchange) => mask(&[Instantiated, InitializationMode, EventMode, ContinuousTimeMode]),
-            (Call::SetInteger | Call::SetBoolean | Call::SetString, ModelExchange) => {
-                mask(&[Instantiated, InitializationMode, EventMode])
-            }
-            // Co-Simulation only.
-            (Call::GetRealOutputDerivatives, CoSimulation) => CS_READABLE,
-            (Call::SetRealInputDerivatives, CoSimulation) => mask(&[Instantiated, InitializationMode, StepComplete]),
-            (Call::DoStep, CoSimulation) => mask(&[StepComplete]),
-            // Only legal in stepInProgress, which an instance of ours never is.
-            (Call::CancelStep, CoSimulation) => 0,
-            (Call::GetStatus, CoSimulation) => mask(&[StepComplete, Terminated]),
-            (
-                Call::GetRealOutputDerivatives
-                | Call::SetRealInputDerivatives
-                | Call::DoStep
-                | Call::CancelStep
-                | Call::GetStatus,
-                ModelExchange,
-            ) => 0,
-            // Model Exchange only (FMI 2.0.4, section 3.2.3).
-            (Call::EnterEventMode, ModelExchange) => mask(&[EventMode, ContinuousTimeMode]),
-            (Call::NewDiscreteStates | Call::EnterContinuousTimeMode, ModelExchange) => mask(&[EventMode]),
-            (Call::CompletedIntegratorStep | Call::SetContinuousStates, ModelExchange) => mask(&[ContinuousTimeMode]),
-            (Call::SetTime, ModelExchange) => mask(&[EventMode, ContinuousTimeMode]),
-            (Call::GetEventIndicators | Call::GetContinuousStates, ModelExchange) => ME_READABLE,
-            (Call::GetDerivatives, ModelExchange) => mask(&[EventMode, ContinuousTimeMode, Terminated, Error]),
-            (Call::GetNominalsOfContinuousStates, ModelExchange) => {
-                mask(&[Instantiated, EventMode, ContinuousTimeMode, Terminated, Error])
-            }
-            (
-                Call::EnterEventMode
-                | Call::NewDiscreteStates
-                | Call::EnterContinuousTimeMode
-                | Call::CompletedIntegratorStep
-                | Call::SetTime
-                | Call::SetContinuousStates
-                | Call::GetEventIndicators
-                | Call::GetContinuousStates
-                | Call::GetDerivatives
-                | Call::GetNominalsOfContinuousStates,
-                CoSimulation,
-            ) => 0,
-        }
-    }
-
-    pub fn allows(self, interface: Interface, phase: Phase) -> bool {
-        self.allowed(interface) & phase.bit() != 0
-    }
-
+/// A version's table of the functions that take an instance: when each is legal, and what a
+/// refusal does. [`Instance::check_phase`](crate::instance::Instance::check_phase) asks it.
+pub trait Rules: Copy {
+    /// Whether the standard allows the call for an instance of `interface` in `phase`.
+    fn allows(self, interface: Interface, phase: Phase) -> bool;
     /// Whether the call belongs to `interface` at all (legal in some phase of it).
-    pub fn serves(self, interface: Interface) -> bool {
-        self.allowed(interface) != 0 || self == Call::CancelStep && interface == CoSimulation
-    }
-
+    fn serves(self, interface: Interface) -> bool;
     /// Whether an error in this call leaves the instance in `Error` (all but freeing/resetting it).
-    pub fn errs_instance(self) -> bool {
-        !matches!(self, Call::FreeInstance | Call::Reset)
-    }
+    fn errs_instance(self) -> bool;
+    /// Whether this is a get/set/free/serialize FMU state call (refused without the capability).
+    fn is_fmu_state(self) -> bool;
 }
 
 #[cfg(test)]
@@ -241,42 +136,11 @@ mod tests {
     use super::*;
 
     #[test]
-    fn life_cycle_calls_follow_the_standard() {
-        let cs = CoSimulation;
-        assert!(Call::SetupExperiment.allows(cs, Instantiated));
-        assert!(!Call::SetupExperiment.allows(cs, InitializationMode));
-        assert!(Call::ExitInitializationMode.allows(cs, InitializationMode));
-        assert!(Call::DoStep.allows(cs, StepComplete));
-        assert!(!Call::DoStep.allows(cs, Terminated));
-        assert!(!Call::DoStep.allows(cs, Error));
-        assert!(!Call::Get.allows(cs, Instantiated));
-        assert!(Call::Get.allows(cs, Error));
-        assert!(Call::Reset.allows(cs, Error) && Call::FreeInstance.allows(cs, Error));
-        assert!(!Call::CancelStep.allows(cs, StepComplete));
+    fn codes_round_trip() {
         for p in Phase::ALL {
             assert_eq!(Phase::from_code(p.code()), Some(p));
         }
-    }
-
-    #[test]
-    fn model_exchange_calls_follow_the_standard() {
-        let me = ModelExchange;
-        assert!(Call::SetContinuousStates.allows(me, ContinuousTimeMode));
-        assert!(!Call::SetContinuousStates.allows(me, EventMode));
-        assert!(!Call::GetDerivatives.allows(me, InitializationMode) && !Call::GetDerivatives.allows(me, Instantiated));
-        assert!(Call::GetDerivatives.allows(me, Terminated));
-        assert!(Call::GetNominalsOfContinuousStates.allows(me, Instantiated));
-        assert!(Call::Terminate.allows(me, EventMode) && Call::Terminate.allows(me, ContinuousTimeMode));
-        assert!(!Call::DoStep.serves(me) && !Call::GetStatus.serves(me));
-        assert!(!Call::GetDerivatives.serves(CoSimulation) && Call::CancelStep.serves(CoSimulation));
-        // No call of an interface is allowed in a phase of the other one.
-        for call in [Call::DoStep, Call::GetStatus, Call::SetReal, Call::Get] {
-            assert!(!call.allows(me, StepComplete), "{call:?}");
-        }
-        for call in [Call::SetTime, Call::SetReal, Call::Get, Call::Terminate] {
-            assert!(!call.allows(CoSimulation, EventMode) && !call.allows(CoSimulation, ContinuousTimeMode));
-        }
-        for i in [CoSimulation, ModelExchange] {
+        for i in [Interface::CoSimulation, Interface::ModelExchange] {
             assert_eq!(Interface::from_code(i.code()), Some(i));
             assert!(i.phases().iter().all(|p| p.belongs_to(i)));
         }

@@ -1,21 +1,21 @@
-//! modelDescription.xml, generated from the model's variable table.
+//! What every edition's model description shares: the XML writer, the number format, the
+//! names of causality and variability, the units and types a table uses, the fingerprint of a
+//! description and the drift check of the committed copies.
 
-use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
+use quick_xml::events::{BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
 
-use crate::logging::Category;
-use crate::model::Model;
-use crate::variables::{check_table, Access, Causality, EnumType, Initial, Quantity, Unit, Variability, Variable};
+use crate::variables::{Access, Causality, EnumType, Quantity, Unit, Variability, Variable};
 
 /// The generationTool attribute.
 pub const GENERATION_TOOL: &str = concat!("fmu-framework ", env!("CARGO_PKG_VERSION"), " (Rust)");
 
 /// A float as xs:double: the shortest text that reads back to the same value.
-fn num(x: f64) -> String {
+pub fn num(x: f64) -> String {
     format!("{x:?}")
 }
 
-fn causality(c: Causality) -> &'static str {
+pub fn causality(c: Causality) -> &'static str {
     match c {
         Causality::Parameter => "parameter",
         Causality::Input => "input",
@@ -24,7 +24,7 @@ fn causality(c: Causality) -> &'static str {
     }
 }
 
-fn variability(v: Variability) -> &'static str {
+pub fn variability(v: Variability) -> &'static str {
     match v {
         Variability::Fixed => "fixed",
         Variability::Tunable => "tunable",
@@ -32,26 +32,26 @@ fn variability(v: Variability) -> &'static str {
     }
 }
 
-struct Xml {
-    w: Writer<Vec<u8>>,
+pub struct Xml {
+    pub w: Writer<Vec<u8>>,
 }
 
 impl Xml {
-    fn open(&mut self, name: &str, attrs: &[(&str, &str)]) {
+    pub fn open(&mut self, name: &str, attrs: &[(&str, &str)]) {
         let e = BytesStart::new(name).with_attributes(attrs.iter().copied());
         self.w.write_event(Event::Start(e)).expect("writing to a Vec cannot fail");
     }
-    fn empty(&mut self, name: &str, attrs: &[(&str, &str)]) {
+    pub fn empty(&mut self, name: &str, attrs: &[(&str, &str)]) {
         let e = BytesStart::new(name).with_attributes(attrs.iter().copied());
         self.w.write_event(Event::Empty(e)).expect("writing to a Vec cannot fail");
     }
-    fn close(&mut self, name: &str) {
+    pub fn close(&mut self, name: &str) {
         self.w.write_event(Event::End(BytesEnd::new(name))).expect("writing to a Vec cannot fail");
     }
 }
 
 /// The units and types a table uses, each once, in order of first use.
-fn used<M>(table: &[Variable<M>]) -> (Vec<&'static Unit>, Vec<&'static Quantity>, Vec<&'static EnumType>) {
+pub fn used<M>(table: &[Variable<M>]) -> (Vec<&'static Unit>, Vec<&'static Quantity>, Vec<&'static EnumType>) {
     let (mut units, mut quantities, mut enums) = (Vec::new(), Vec::<&'static Quantity>::new(), Vec::new());
     for v in table {
         match &v.access {
@@ -74,247 +74,20 @@ fn used<M>(table: &[Variable<M>]) -> (Vec<&'static Unit>, Vec<&'static Quantity>
     (units, quantities, enums)
 }
 
-fn render<M: Model>(guid: &str) -> String {
-    let table = M::variables();
-    let mut x = Xml { w: Writer::new_with_indent(Vec::new(), b' ', 2) };
-    x.w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None))).expect("Vec");
-    let caps = M::CAPABILITIES;
-    let mut root = vec![
-        ("fmiVersion", "2.0"),
-        ("modelName", M::NAME),
-        ("guid", guid),
-        ("description", M::DESCRIPTION),
-        ("generationTool", GENERATION_TOOL),
-        ("version", env!("CARGO_PKG_VERSION")),
-        ("variableNamingConvention", "flat"),
-    ];
-    // The plants have no events: no state or time events, no discrete states.
-    if caps.model_exchange {
-        root.push(("numberOfEventIndicators", "0"));
-    }
-    x.open("fmiModelDescription", &root);
-    // The model's capabilities; the other attributes state what the framework does for every
-    // model (any step size, no interpolation, no memory callbacks, ...). Directional
-    // derivatives come with the Ode face, in both interfaces.
-    let fmu_states = if caps.fmu_states { "true" } else { "false" };
-    let directional = if caps.model_exchange { "true" } else { "false" };
-    if caps.model_exchange {
-        x.empty(
-            "ModelExchange",
-            &[
-                ("modelIdentifier", M::NAME),
-                ("needsExecutionTool", "false"),
-                // fmi2CompletedIntegratorStep does nothing: no step events, no state selection.
-                ("completedIntegratorStepNotNeeded", "true"),
-                ("canBeInstantiatedOnlyOncePerProcess", "false"),
-                ("canNotUseMemoryManagementFunctions", "true"),
-                ("canGetAndSetFMUstate", fmu_states),
-                ("canSerializeFMUstate", fmu_states),
-                ("providesDirectionalDerivative", directional),
-            ],
-        );
-    }
-    if caps.co_simulation {
-        x.empty(
-            "CoSimulation",
-            &[
-                ("modelIdentifier", M::NAME),
-                ("needsExecutionTool", "false"),
-                ("canHandleVariableCommunicationStepSize", "true"),
-                ("canInterpolateInputs", "false"),
-                ("maxOutputDerivativeOrder", "0"),
-                ("canRunAsynchronuously", "false"),
-                ("canBeInstantiatedOnlyOncePerProcess", "false"),
-                ("canNotUseMemoryManagementFunctions", "true"),
-                ("canGetAndSetFMUstate", fmu_states),
-                ("canSerializeFMUstate", fmu_states),
-                ("providesDirectionalDerivative", directional),
-            ],
-        );
-    }
-
-    let (units, quantities, enums) = used(table);
-    x.open("UnitDefinitions", &[]);
-    for u in &units {
-        x.open("Unit", &[("name", u.name)]);
-        let exps = [("kg", u.kg), ("m", u.m), ("s", u.s), ("rad", u.rad)];
-        let texts: Vec<(&str, String)> =
-            exps.iter().filter(|(_, e)| *e != 0).map(|(n, e)| (*n, e.to_string())).collect();
-        let attrs: Vec<(&str, &str)> = texts.iter().map(|(n, e)| (*n, e.as_str())).collect();
-        x.empty("BaseUnit", &attrs);
-        for (name, factor) in u.display {
-            x.empty("DisplayUnit", &[("name", name), ("factor", &num(*factor))]);
-        }
-        x.close("Unit");
-    }
-    x.close("UnitDefinitions");
-
-    x.open("TypeDefinitions", &[]);
-    for q in &quantities {
-        x.open("SimpleType", &[("name", q.name)]);
-        let mut attrs = vec![("quantity", q.name), ("unit", q.unit.name)];
-        if let Some(d) = q.display_unit {
-            attrs.push(("displayUnit", d));
-        }
-        x.empty("Real", &attrs);
-        x.close("SimpleType");
-    }
-    for e in &enums {
-        x.open("SimpleType", &[("name", e.name)]);
-        x.open("Enumeration", &[]);
-        for (k, (item, description)) in e.items.iter().enumerate() {
-            x.empty("Item", &[("name", item), ("value", &(k + 1).to_string()), ("description", description)]);
-        }
-        x.close("Enumeration");
-        x.close("SimpleType");
-    }
-    x.close("TypeDefinitions");
-
-    x.open("LogCategories", &[]);
-    for c in Category::ALL {
-        x.empty("Category", &[("name", &c.name().to_string_lossy()), ("description", c.description())]);
-    }
-    x.empty(
-        "Category",
-        &[("name", &Category::LOG_ALL.to_string_lossy()), ("description", "All of the categories above")],
-    );
-    x.close("LogCategories");
-
-    let d = M::DEFAULT_EXPERIMENT;
-    x.empty(
-        "DefaultExperiment",
-        &[
-            ("startTime", &num(d.start_time)),
-            ("stopTime", &num(d.stop_time)),
-            ("tolerance", &num(d.tolerance)),
-            ("stepSize", &num(d.step_size)),
-        ],
-    );
-
-    let index_of = |vr: u32| table.iter().position(|w| w.vr == vr && w.is_real()).expect("checked table") + 1;
-    x.open("ModelVariables", &[]);
-    for (i, v) in table.iter().enumerate() {
-        let vr = v.vr.to_string();
-        let mut attrs = vec![
-            ("name", v.name),
-            ("valueReference", vr.as_str()),
-            ("description", v.description),
-            ("causality", causality(v.causality)),
-            ("variability", variability(v.variability)),
-        ];
-        match v.initial() {
-            Some(Initial::Exact) => attrs.push(("initial", "exact")),
-            Some(Initial::Calculated) => attrs.push(("initial", "calculated")),
-            None => {}
-        }
-        x.w.write_event(Event::Comment(quick_xml::events::BytesText::new(&format!(" index {} ", i + 1)))).expect("Vec");
-        x.open("ScalarVariable", &attrs);
-        let derivative = v.derivative_of.map(|state| index_of(state).to_string());
-        match &v.access {
-            Access::Real { quantity, start, range, .. } => {
-                let (start, min, max) = (num(*start), range.min.map(num), range.max.map(num));
-                let mut a: Vec<(&str, &str)> = Vec::new();
-                if let Some(q) = quantity {
-                    a.push(("declaredType", q.name));
-                    a.push(("unit", q.unit.name));
-                }
-                if v.has_start() {
-                    a.push(("start", &start));
-                }
-                if let Some(m) = &min {
-                    a.push(("min", m));
-                }
-                if let Some(m) = &max {
-                    a.push(("max", m));
-                }
-                if let Some(d) = &derivative {
-                    a.push(("derivative", d));
-                }
-                x.empty("Real", &a);
-            }
-            Access::Enumeration { ty, start, .. } => {
-                x.empty("Enumeration", &[("declaredType", ty.name), ("start", &start.to_string())]);
-            }
-        }
-        x.close("ScalarVariable");
-    }
-    x.close("ModelVariables");
-
-    // One <Unknown> with its dependencies (ascending indices, as the standard orders them) and
-    // their kinds; an output without any has dependencies="" (it depends on no input or state).
-    let unknown = |x: &mut Xml, i: usize, v: &Variable<M>| {
-        let mut deps: Vec<(usize, &str)> =
-            v.depends_on.iter().map(|&vr| (index_of(vr), v.dependency_on(vr).expect("declared").name())).collect();
-        deps.sort();
-        let kinds = deps.iter().map(|(_, k)| *k).collect::<Vec<_>>().join(" ");
-        let deps = deps.iter().map(|(d, _)| d.to_string()).collect::<Vec<_>>().join(" ");
-        let index = (i + 1).to_string();
-        let mut a = vec![("index", index.as_str()), ("dependencies", deps.as_str())];
-        if !deps.is_empty() {
-            a.push(("dependenciesKind", kinds.as_str()));
-        }
-        x.empty("Unknown", &a);
-    };
-    x.open("ModelStructure", &[]);
-    x.open("Outputs", &[]);
-    for (i, v) in table.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output) {
-        unknown(&mut x, i, v);
-    }
-    x.close("Outputs");
-    if table.iter().any(|v| v.derivative_of.is_some()) {
-        x.open("Derivatives", &[]);
-        for (i, v) in table.iter().enumerate().filter(|(_, v)| v.derivative_of.is_some()) {
-            unknown(&mut x, i, v);
-        }
-        x.close("Derivatives");
-    }
-    // Outputs and state derivatives are initial="calculated" (the states are outputs); their
-    // initial values may depend on any parameter or input, which is what a missing
-    // `dependencies` attribute says.
-    x.open("InitialUnknowns", &[]);
-    for (i, _) in table.iter().enumerate().filter(|(_, v)| v.initial() == Some(Initial::Calculated)) {
-        x.empty("Unknown", &[("index", &(i + 1).to_string())]);
-    }
-    x.close("InitialUnknowns");
-    x.close("ModelStructure");
-    x.close("fmiModelDescription");
-    let mut text = String::from_utf8(x.w.into_inner()).expect("quick-xml writes UTF-8");
-    text.push('\n');
-    text
-}
-
 /// FNV-1a, 128 bit: a stable fingerprint of the canonical description (not a security hash).
-fn fnv1a_128(bytes: &[u8]) -> u128 {
+pub fn fnv1a_128(bytes: &[u8]) -> u128 {
     const OFFSET: u128 = 0x6c62272e07bb014262b821756295c58d;
     const PRIME: u128 = 0x0000000001000000000000000000013B;
     bytes.iter().fold(OFFSET, |h, &b| (h ^ b as u128).wrapping_mul(PRIME))
 }
 
-/// The GUID: a hash of the description rendered with an empty GUID, so that any change of a
-/// variable, unit, type, default or capability gives a new GUID.
-pub fn guid<M: Model>() -> String {
-    let h = fnv1a_128(render::<M>("").as_bytes());
-    let hex = format!("{h:032x}");
-    format!("{{{}-{}-{}-{}-{}}}", &hex[0..8], &hex[8..12], &hex[12..16], &hex[16..20], &hex[20..32])
-}
-
-/// The complete modelDescription.xml of model `M`. Panics on a malformed table, which the
-/// model's unit tests (and fmi2Instantiate, which refuses it) catch first.
-pub fn model_description<M: Model>() -> String {
-    if let Err(e) = check_table(M::variables()) {
-        panic!("variable table of {} is malformed: {e}", M::NAME);
-    }
-    render::<M>(&guid::<M>())
-}
-
-/// For each FMU crate's unit test: whether the committed `modelDescription.xml` in the crate's
-/// directory `crate_dir` is what the code generates. With `UPDATE_MODEL_DESCRIPTIONS` set in
-/// the environment, it writes the file first.
-pub fn check_committed<M: Model>(crate_dir: &str) -> Result<(), String> {
-    let path = std::path::Path::new(crate_dir).join("modelDescription.xml");
-    let generated = model_description::<M>();
+/// For each FMU crate's unit test: whether the committed description `file` in the crate's
+/// directory `crate_dir` is `generated`. With `UPDATE_MODEL_DESCRIPTIONS` set in the
+/// environment, it writes the file first.
+pub fn check_committed_file(crate_dir: &str, file: &str, generated: &str) -> Result<(), String> {
+    let path = std::path::Path::new(crate_dir).join(file);
     if std::env::var_os("UPDATE_MODEL_DESCRIPTIONS").is_some() {
-        std::fs::write(&path, &generated).map_err(|e| format!("{}: {e}", path.display()))?;
+        std::fs::write(&path, generated).map_err(|e| format!("{}: {e}", path.display()))?;
     }
     match std::fs::read_to_string(&path) {
         Ok(committed) if committed == generated => Ok(()),

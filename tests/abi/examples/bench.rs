@@ -129,7 +129,7 @@ fn closed_loop_cost() {
 /// column over all derivatives) per call, through the C ABI, in Continuous-Time Mode at a
 /// moving state (the arm's costs include the 2×2 Cholesky solves of M(q)⁻¹).
 fn model_exchange_costs(model: &str, n: usize) {
-    use fmu_framework::ffi::*;
+    use fmu_framework::fmi2::ffi::*;
     type SetStates = unsafe extern "C" fn(fmi2Component, *const fmi2Real, usize) -> fmi2Status;
     type GetDerivatives = unsafe extern "C" fn(fmi2Component, *mut fmi2Real, usize) -> fmi2Status;
     type Mode = unsafe extern "C" fn(fmi2Component) -> fmi2Status;

@@ -4,7 +4,7 @@
 mod common;
 
 use common::*;
-use fmu_framework::ffi::*;
+use fmu_framework::fmi2::ffi::*;
 use fmu_framework::state_blob::crc32;
 
 fn plant() -> &'static Fmu {

@@ -48,7 +48,7 @@ use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use common::*;
-use fmu_framework::ffi::*;
+use fmu_framework::fmi2::ffi::*;
 use fmu_framework::state_blob::crc32;
 use Phase::*;
 

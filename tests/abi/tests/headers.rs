@@ -1,4 +1,4 @@
-//! The framework's hand-written C types (`fmu_framework::ffi`) and the signatures of the
+//! The framework's hand-written C types (`fmu_framework::fmi2::ffi`) and the signatures of the
 //! functions `export_fmu!` exports, proved against bindings that bindgen generated from the
 //! FMI 2.0 standard headers (`fmi-sys`); then the built library is driven through those
 //! header-typed bindings, with fmi-sys's own printf-style C logger.
@@ -14,7 +14,7 @@ use std::sync::Mutex;
 
 use common::{assert_bit_identical, workspace_root, Api, Fmu, PLANT};
 use fmi_sys::fmi2 as sys;
-use fmu_framework::ffi;
+use fmu_framework::fmi2::ffi;
 
 // ---- 1. types, constants and the callback structure (checked by the compiler) ------------
 
@@ -220,7 +220,7 @@ where
 /// The struct is the only nominal type: its two paths are one type for this comparison (its
 /// layout and field types are proved above).
 fn canonical(name: &str) -> String {
-    name.replace("fmu_framework::ffi::", "").replace("fmi_sys::fmi2::", "")
+    name.replace("fmu_framework::fmi2::ffi::", "").replace("fmi_sys::fmi2::", "")
 }
 
 macro_rules! header_table {
@@ -350,8 +350,8 @@ fn differences_from_the_header(source: &str) -> Vec<String> {
 }
 
 fn export_fmu_source() -> String {
-    std::fs::read_to_string(workspace_root().join("crates/fmu-framework/src/lib.rs"))
-        .expect("crates/fmu-framework/src/lib.rs")
+    std::fs::read_to_string(workspace_root().join("crates/fmu-framework/src/fmi2/export.rs"))
+        .expect("crates/fmu-framework/src/fmi2/export.rs")
 }
 
 #[test]

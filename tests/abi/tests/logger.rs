@@ -10,7 +10,7 @@ use std::ffi::CStr;
 use std::sync::Arc;
 
 use common::*;
-use fmu_framework::ffi::*;
+use fmu_framework::fmi2::ffi::*;
 
 /// Instantiates with logging on from a heap buffer that is overwritten and freed right away,
 /// then provokes one message of each declared category.

@@ -19,7 +19,7 @@ mod common;
 use std::ptr::null_mut;
 
 use common::*;
-use fmu_framework::ffi::*;
+use fmu_framework::fmi2::ffi::*;
 use Phase::*;
 
 /// SplitMix64.

@@ -9,7 +9,7 @@ use std::ptr::{null, null_mut};
 use std::sync::Arc;
 
 use common::*;
-use fmu_framework::ffi::*;
+use fmu_framework::fmi2::ffi::*;
 
 fn plant() -> &'static Fmu {
     Fmu::load(PLANT)

@@ -17,7 +17,7 @@ mod common;
 use std::sync::Arc;
 
 use common::*;
-use fmu_framework::ffi::*;
+use fmu_framework::fmi2::ffi::*;
 use fmu_framework::state_blob::crc32;
 
 /// An instance stepped once, so that it has outputs, a state and a time.

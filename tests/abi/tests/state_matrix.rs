@@ -28,7 +28,7 @@ use std::ptr::{null, null_mut};
 use std::rc::Rc;
 
 use common::*;
-use fmu_framework::ffi::*;
+use fmu_framework::fmi2::ffi::*;
 use Phase::*;
 
 /// What a cell must answer.

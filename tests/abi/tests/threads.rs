@@ -8,7 +8,7 @@ mod common;
 use std::sync::Barrier;
 
 use common::*;
-use fmu_framework::ffi::*;
+use fmu_framework::fmi2::ffi::*;
 
 type Rows = Vec<(f64, Vec<f64>)>;
 

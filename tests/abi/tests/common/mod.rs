@@ -17,7 +17,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex, OnceLock};
 use std::time::SystemTime;
 
-use fmu_framework::ffi::*;
+use fmu_framework::fmi2::ffi::*;
 use libloading::Library;
 use quick_xml::events::{BytesStart, Event};
 
@@ -30,7 +30,7 @@ pub const MODELS: [&str; 4] = [PLANT, CONTROLLER, ARM2, ARM2_CONTROLLER];
 
 // ---- the C API, typed with the framework's own C types ----------------------------------
 
-/// Declares [`Api`]: one field per exported function, typed with `fmu_framework::ffi` types,
+/// Declares [`Api`]: one field per exported function, typed with `fmu_framework::fmi2::ffi` types,
 /// and `Api::NAMES`. `headers.rs` proves every field type equal to the header's typedef.
 macro_rules! api {
     ($api:ident { $($name:ident: fn($($arg:ty),* $(,)?) $(-> $ret:ty)?;)* }) => {

@@ -1,219 +1,35 @@
-//! The C boundary. Every exported FMI function of an FMU is a one-line call (made by
-//! [`export_fmu!`](crate::export_fmu)) into a generic function here, which:
-//! 1. looks the component pointer up among the live instances of this binary before reading
-//!    anything through it (so NULL, another FMU's instance, an FMU state, a freed instance or
-//!    any other pointer is refused, and logged through the latest instance made on the calling
-//!    thread, if there is one), then checks every array pointer and length;
-//! 2. checks the call against the state machine ([`Call`]);
-//! 3. runs the safe [`Instance`] method inside `catch_unwind`, so no panic crosses `extern "C"`;
-//! 4. answers any failure with fmi2Error and a message through the importer's logger, and puts
-//!    the instance into the error state (from which fmi2Reset and fmi2FreeInstance still work).
-//!
-//! `unsafe` is confined to this module, the logger call in [`crate::logging`] and the forwards
-//! [`export_fmu!`](crate::export_fmu) generates.
+//! The FMI 2.0 C layer: one generic function per exported FMI 2.0 function (the exports
+//! [`export_fmu!`](crate::export_fmu) makes forward here). Each converts the C arguments
+//! (checked with the [`boundary`] helpers) and calls the safe [`Instance`] method through
+//! [`boundary::with`], which owns the registry lookup, the state-machine check ([`Call`]), the
+//! panic guard and the error message.
 
-use std::any::Any;
-use std::ffi::{c_char, CStr, CString};
+use std::ffi::{c_char, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::Arc;
 
-use crate::ffi::*;
+use super::ffi::*;
+use super::logging::Fmi2Sink;
+use super::state_machine::{Call, Interface};
+use crate::boundary::{self, check_array, named, read, slice, slice_mut, string, write, Edition, Instantiation};
 use crate::instance::{CallResult, Instance};
-use crate::logging::{Category, Logger, Num};
+use crate::logging::{Category, Num, Sink};
 use crate::model::Model;
 use crate::ode::Ode;
-use crate::state_machine::{Call, Interface};
-use crate::variables::{check_table, Scalar};
+use crate::variables::Scalar;
 
-// ---- the live instances of this binary ---------------------------------------------------
+/// The FMI 2.0 edition of the boundary.
+pub struct Fmi2;
 
-/// The instances this binary has made and not yet freed, by address. A component pointer is
-/// looked up here before anything is read through it, so that NULL, an instance of another FMU,
-/// an FMU state, a freed instance or any other pointer is refused without being dereferenced.
-///
-/// What cannot be told apart: an address that was freed and has since been handed out again by
-/// the allocator to a new instance of this FMU *is* that new instance (a use after free by the
-/// importer then acts on it, as it would in any C library).
-mod live {
-    use std::any::TypeId;
-    use std::cell::Cell;
-    use std::ffi::CString;
-    use std::sync::atomic::{AtomicU64, Ordering};
-    use std::sync::{PoisonError, RwLock};
-
-    use crate::ffi::fmi2CallbackLogger;
-    use crate::logging::Logger;
-
-    /// Where an instance's error messages go: copied at fmi2Instantiate, so that a message
-    /// about a pointer that is no instance can still reach an importer (see [`reporter`]).
-    #[derive(Clone)]
-    pub struct Reporter {
-        pub callback: fmi2CallbackLogger,
-        /// The componentEnvironment, kept as an address (passed back, never dereferenced).
-        pub environment: usize,
-        pub instance_name: CString,
-    }
-
-    struct Entry {
-        address: usize,
-        model: TypeId,
-        thread: u64,
-        serial: u64,
-        reporter: Reporter,
-    }
-
-    /// The entries sorted by address. A plain vector (not a hash table): lookups are binary
-    /// searches over the few instances an importer has, and a leak checker sees its buffer as
-    /// reachable from the static.
-    struct Registry {
-        entries: Vec<Entry>,
-        serial: u64,
-    }
-
-    static LIVE: RwLock<Registry> = RwLock::new(Registry { entries: Vec::new(), serial: 0 });
-
-    /// A number for the calling thread, unique in the process; no allocation, no destructor
-    /// (`std::thread::current()` would allocate a handle that outlives every instance).
-    fn thread_key() -> u64 {
-        static NEXT: AtomicU64 = AtomicU64::new(1);
-        thread_local! { static KEY: Cell<u64> = const { Cell::new(0) }; }
-        KEY.with(|key| {
-            if key.get() == 0 {
-                key.set(NEXT.fetch_add(1, Ordering::Relaxed));
-            }
-            key.get()
-        })
-    }
-
-    impl Registry {
-        fn find<M: 'static>(&self, address: usize) -> Result<usize, usize> {
-            match self.entries.binary_search_by_key(&address, |e| e.address) {
-                Ok(i) if self.entries[i].model == TypeId::of::<M>() => Ok(i),
-                Ok(i) => Err(i),
-                Err(i) => Err(i),
-            }
-        }
-    }
-
-    // A panic while the lock is held cannot leave the registry half-updated (each operation is
-    // one insert, remove or lookup), so a poisoned lock is used as it is.
-    pub fn insert<M: 'static>(address: usize, reporter: Reporter) {
-        let mut live = LIVE.write().unwrap_or_else(PoisonError::into_inner);
-        live.serial += 1;
-        let entry = Entry { address, model: TypeId::of::<M>(), thread: thread_key(), serial: live.serial, reporter };
-        match live.entries.binary_search_by_key(&address, |e| e.address) {
-            // Only after a free of this address; replace it (the allocator reused the memory).
-            Ok(i) => live.entries[i] = entry,
-            Err(i) => live.entries.insert(i, entry),
-        }
-    }
-
-    /// Counts the frees. An address found live while it had value g is still live while it has
-    /// value g: nothing has been freed since.
-    static FREES: AtomicU64 = AtomicU64::new(0);
-
-    thread_local! {
-        /// The last (address, model, FREES) this thread found live: the registry's lock is taken
-        /// only when the thread turns to another instance or something was freed meanwhile.
-        static LAST_FOUND: Cell<Option<(usize, TypeId, u64)>> = const { Cell::new(None) };
-    }
-
-    /// Whether `address` is a live instance of model `M`.
-    pub fn contains<M: 'static>(address: usize) -> bool {
-        let model = TypeId::of::<M>();
-        let frees = FREES.load(Ordering::Acquire);
-        if LAST_FOUND.with(Cell::get) == Some((address, model, frees)) {
-            return true;
-        }
-        let live = LIVE.read().unwrap_or_else(PoisonError::into_inner);
-        let found = live.find::<M>(address).is_ok();
-        if found {
-            // Read under the lock, which frees take to count: consistent with what was found.
-            let frees = FREES.load(Ordering::Acquire);
-            LAST_FOUND.with(|last| last.set(Some((address, model, frees))));
-        }
-        found
-    }
-
-    /// Removes a live instance of `M`; false if `address` is none.
-    pub fn remove<M: 'static>(address: usize) -> bool {
-        let mut live = LIVE.write().unwrap_or_else(PoisonError::into_inner);
-        match live.find::<M>(address) {
-            Ok(i) => {
-                live.entries.remove(i);
-                FREES.fetch_add(1, Ordering::AcqRel);
-                true
-            }
-            Err(_) => false,
-        }
-    }
-
-    /// The logger for a message about a pointer that is no live instance: the one of the most
-    /// recently instantiated live instance of `M` that was made on the calling thread (an
-    /// importer usually makes and calls its instances on one thread). None if there is none:
-    /// the message would otherwise reach an importer session that did not make the call.
-    pub fn reporter<M: 'static>() -> Option<Logger> {
-        let here = thread_key();
-        let live = LIVE.read().unwrap_or_else(PoisonError::into_inner);
-        let latest = live
-            .entries
-            .iter()
-            .filter(|e| e.model == TypeId::of::<M>() && e.thread == here)
-            .max_by_key(|e| e.serial)?;
-        let r = latest.reporter.clone();
-        Some(Logger::new(r.callback, r.environment as *mut std::ffi::c_void, r.instance_name, false))
-    }
-}
-
-fn panic_text(payload: &(dyn Any + Send)) -> String {
-    if let Some(s) = payload.downcast_ref::<&str>() {
-        (*s).to_string()
-    } else if let Some(s) = payload.downcast_ref::<String>() {
-        s.clone()
-    } else {
-        "unknown panic".to_string()
-    }
-}
-
-/// Refuses a pointer that is no live instance of this FMU, with a message through the logger
-/// of [`live::reporter`] (if there is one).
-fn refuse_component<M: Model>(c: fmi2Component, function: &str) -> fmi2Status {
-    let _ = catch_unwind(AssertUnwindSafe(|| {
-        let Some(logger) = live::reporter::<M>() else { return };
-        let message = if c.is_null() {
-            format!("{function}: the component is NULL")
-        } else {
-            format!(
-                "{function}: {c:p} is not a live instance of {} (an instance of another FMU, an FMU state, \
-                 a freed instance or no instance at all); refused without reading it",
-                M::NAME
-            )
-        };
-        logger.log(Category::Error, &message);
-    }));
-    fmi2Error
+impl Edition for Fmi2 {
+    type Call = Call;
+    type Status = fmi2Status;
+    const OK: fmi2Status = fmi2OK;
+    const ERROR: fmi2Status = fmi2Error;
 }
 
 /// # Safety
-/// `c` is any pointer. It is dereferenced only if it is registered in [`live`] as an instance
-/// of `M` that has not been freed; the caller must not hold another reference to that instance
-/// (FMI forbids concurrent calls on one instance).
-unsafe fn component<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Instance<M>> {
-    if !live::contains::<M>(c as usize) {
-        return None;
-    }
-    // SAFETY: registered addresses come from `Box::into_raw(Box<Instance<M>>)` in `instantiate`
-    // (the model type is part of the entry) and leave the registry before the box is dropped in
-    // `free_instance`, so `c` points to a live, aligned `Instance<M>`; exclusive by the
-    // precondition.
-    Some(unsafe { &mut *c.cast::<Instance<M>>() })
-}
-
-/// Runs one FMI call on an instance: state check, panic guard, error logging. `f` and the
-/// [`Instance`] methods answer a refusal with the bare reason; this is the one place that
-/// names the function, so every message starts with it ("fmi2DoStep: ...").
-///
-/// # Safety
-/// As [`component`]; `f` may build slices from the caller's pointers with [`slice`]/[`slice_mut`].
+/// As [`boundary::with_status`].
 unsafe fn with_status<M: Model>(
     c: fmi2Component,
     call: Call,
@@ -221,32 +37,11 @@ unsafe fn with_status<M: Model>(
     f: impl FnOnce(&mut Instance<M>) -> CallResult<fmi2Status>,
 ) -> fmi2Status {
     // SAFETY: forwarded precondition.
-    let Some(instance) = (unsafe { component::<M>(c) }) else { return refuse_component::<M>(c, name) };
-    if instance.logger.wants(Category::Calls) {
-        instance.log(Category::Calls, name);
-    }
-    let outcome = catch_unwind(AssertUnwindSafe(|| {
-        instance.check_phase(call)?;
-        if call == Call::FmuState && !M::CAPABILITIES.fmu_states {
-            return Err("not provided (canGetAndSetFMUstate=\"false\")".to_string());
-        }
-        f(instance)
-    }));
-    let message = match outcome {
-        Ok(Ok(status)) => return status,
-        Ok(Err(reason)) => format!("{name}: {reason}"),
-        Err(payload) => format!("{name}: internal error (caught panic: {})", panic_text(payload.as_ref())),
-    };
-    // Logging is itself guarded: a panic here (it should not happen) must not unwind into C.
-    let _ = catch_unwind(AssertUnwindSafe(|| {
-        instance.log(Category::Error, &message);
-        if call.errs_instance() {
-            instance.enter_error();
-        }
-    }));
-    fmi2Error
+    unsafe { boundary::with_status::<M, Fmi2>(c, call, name, f) }
 }
 
+/// # Safety
+/// As [`boundary::with`].
 unsafe fn with<M: Model>(
     c: fmi2Component,
     call: Call,
@@ -254,71 +49,7 @@ unsafe fn with<M: Model>(
     f: impl FnOnce(&mut Instance<M>) -> CallResult,
 ) -> fmi2Status {
     // SAFETY: forwarded precondition.
-    unsafe { with_status(c, call, name, |i| f(i).map(|()| fmi2OK)) }
-}
-
-fn check_array<T>(ptr: *const T, n: usize, what: &str) -> CallResult {
-    if n == 0 {
-        return Ok(());
-    }
-    if ptr.is_null() {
-        return Err(format!("{what} is NULL but its length is {n}"));
-    }
-    if !ptr.is_aligned() {
-        return Err(format!("{what} is not aligned"));
-    }
-    if n > isize::MAX as usize / size_of::<T>().max(1) {
-        return Err(format!("{what}: length {n} is impossible"));
-    }
-    Ok(())
-}
-
-/// # Safety
-/// If `n > 0`, `ptr` must point to `n` readable `T` (the importer's side of the FMI contract);
-/// NULL, misalignment and impossible lengths are caught.
-unsafe fn slice<'a, T>(ptr: *const T, n: usize, what: &str) -> CallResult<&'a [T]> {
-    check_array(ptr, n, what)?;
-    if n == 0 {
-        return Ok(&[]);
-    }
-    // SAFETY: non-NULL, aligned, length in range (checked); readable by the precondition.
-    Ok(unsafe { std::slice::from_raw_parts(ptr, n) })
-}
-
-/// # Safety
-/// As [`slice`], for `n` writable `T` that nothing else references during the call.
-unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize, what: &str) -> CallResult<&'a mut [T]> {
-    check_array(ptr, n, what)?;
-    if n == 0 {
-        return Ok(&mut []);
-    }
-    // SAFETY: non-NULL, aligned, length in range (checked); writable by the precondition.
-    Ok(unsafe { std::slice::from_raw_parts_mut(ptr, n) })
-}
-
-/// # Safety
-/// `ptr` is NULL or points to a readable `T`.
-unsafe fn read<T: Copy>(ptr: *const T, what: &str) -> CallResult<T> {
-    // SAFETY: forwarded precondition; NULL and misalignment are checked by `slice`.
-    Ok(unsafe { slice(ptr, 1, what) }?[0])
-}
-
-/// # Safety
-/// `ptr` is NULL or points to a writable `T`.
-unsafe fn write<T>(ptr: *mut T, value: T, what: &str) -> CallResult {
-    // SAFETY: forwarded precondition; NULL and misalignment are checked by `slice_mut`.
-    unsafe { slice_mut(ptr, 1, what) }?[0] = value;
-    Ok(())
-}
-
-/// # Safety
-/// `s` is NULL or a NUL-terminated string.
-unsafe fn string<'a>(s: fmi2String, what: &str) -> CallResult<&'a CStr> {
-    if s.is_null() {
-        return Err(format!("{what} is NULL"));
-    }
-    // SAFETY: non-NULL, NUL-terminated by the precondition.
-    Ok(unsafe { CStr::from_ptr(s) })
+    unsafe { boundary::with::<M, Fmi2>(c, call, name, f) }
 }
 
 // ---- functions without an instance ------------------------------------------------------
@@ -329,15 +60,6 @@ pub fn types_platform() -> *const c_char {
 
 pub fn version() -> *const c_char {
     VERSION.as_ptr().cast()
-}
-
-/// The model description as a NUL-terminated string (exported for the packaging tool).
-pub fn model_description_ptr(
-    cache: &'static std::sync::OnceLock<CString>,
-    xml: impl FnOnce() -> String,
-) -> *const c_char {
-    catch_unwind(AssertUnwindSafe(|| cache.get_or_init(|| CString::new(xml()).unwrap_or_default()).as_ptr()))
-        .unwrap_or(std::ptr::null())
 }
 
 /// # Safety
@@ -361,86 +83,53 @@ pub unsafe fn instantiate<M: Model>(
         // SAFETY: NULL checked; NUL-terminated by the precondition.
         let name = unsafe { string(instance_name, "instanceName") };
         let copied_name = name.as_ref().map(|n| CStr::to_owned(n)).unwrap_or_else(|_| c"(null)".to_owned());
-        let reporter = live::Reporter {
-            callback: callbacks.logger,
-            environment: callbacks.componentEnvironment as usize,
-            instance_name: copied_name.clone(),
-        };
-        let logger =
-            Logger::new(callbacks.logger, callbacks.componentEnvironment, copied_name, logging_on != fmi2False);
-        let refuse = |message: String| {
-            logger.log(Category::Error, &format!("fmi2Instantiate: {message}"));
-            std::ptr::null_mut()
-        };
-        if let Err(e) = name {
-            return refuse(e);
-        }
-        if name.as_ref().is_ok_and(|n| n.is_empty()) {
-            return refuse("instanceName is empty".into());
-        }
+        let sink = Fmi2Sink::new(callbacks.logger, callbacks.componentEnvironment, &copied_name)
+            .map(|s| Arc::new(s) as Arc<dyn Sink>);
         // The interfaces the model declares (export_fmu! makes sure Co-Simulation is one, and
         // Model Exchange only with the model's Ode face).
         let caps = M::CAPABILITIES;
         let interface = match fmu_type {
-            fmi2CoSimulation if caps.co_simulation => Interface::CoSimulation,
-            fmi2ModelExchange if caps.model_exchange => Interface::ModelExchange,
+            fmi2CoSimulation if caps.co_simulation => Ok(Interface::CoSimulation),
+            fmi2ModelExchange if caps.model_exchange => Ok(Interface::ModelExchange),
             _ => {
                 let offered = if caps.model_exchange {
                     "fmi2ModelExchange (0) or fmi2CoSimulation (1)"
                 } else {
                     "a Co-Simulation FMU only: fmi2CoSimulation (1)"
                 };
-                return refuse(format!("fmuType {fmu_type} is not supported; {} is {offered}", M::NAME));
+                Err(format!("fmuType {fmu_type} is not supported; {} is {offered}", M::NAME))
             }
         };
-        if let Err(e) = check_table(M::variables()) {
-            return refuse(format!("the variable table is malformed: {e}"));
-        }
-        // The GUID renders the description, which needs a well-formed table.
-        let guid = guid();
-        // SAFETY: NULL checked; NUL-terminated by the precondition.
-        match unsafe { string(fmu_guid, "fmuGUID") } {
-            Err(e) => return refuse(e),
-            Ok(g) if g.to_bytes() != guid.as_bytes() => {
-                return refuse(format!(
+        let check_token = |guid: &'static str| {
+            // SAFETY: NULL checked; NUL-terminated by the precondition.
+            match unsafe { string(fmu_guid, "fmuGUID") } {
+                Err(e) => Err(e),
+                Ok(g) if g.to_bytes() != guid.as_bytes() => Err(format!(
                     "fmuGUID {} does not match this binary's GUID {guid} (modelDescription.xml and binary differ)",
                     g.to_string_lossy()
-                ))
+                )),
+                Ok(_) => Ok(()),
             }
-            Ok(_) => {}
-        }
-        let instance = Box::new(Instance::<M>::new(logger, guid, interface));
-        if instance.logger.wants(Category::Calls) {
-            instance.log(Category::Calls, "fmi2Instantiate");
-        }
-        let c: fmi2Component = Box::into_raw(instance).cast();
-        live::insert::<M>(c as usize, reporter);
-        c
+        };
+        boundary::instantiate::<M, Fmi2>(Instantiation {
+            function: "fmi2Instantiate",
+            sink,
+            logging_on: logging_on != fmi2False,
+            name,
+            interface,
+            token: guid,
+            check_token: &check_token,
+        })
     }));
     made.unwrap_or(std::ptr::null_mut())
 }
 
 /// # Safety
-/// `c` is any pointer (see [`component`]); a live instance of this FMU must not be used after.
+/// `c` is any pointer (see [`boundary::component`]); a live instance of this FMU must not be
+/// used after.
 pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
-    const NAME: &str = "fmi2FreeInstance";
     // SAFETY: forwarded precondition.
-    let Some(instance) = (unsafe { component::<M>(c) }) else {
-        refuse_component::<M>(c, NAME);
-        return;
-    };
-    if instance.logger.wants(Category::Calls) {
-        instance.log(Category::Calls, NAME);
-    }
-    // Out of the registry first: from here on no call can reach the instance.
-    if !live::remove::<M>(c as usize) {
-        return;
-    }
-    let _ = catch_unwind(AssertUnwindSafe(|| {
-        // SAFETY: `c` came from Box::into_raw in `instantiate` (it was registered as an
-        // `Instance<M>`), and it has just left the registry, so no later call dereferences it.
-        drop(unsafe { Box::from_raw(c.cast::<Instance<M>>()) });
-    }));
+    unsafe { boundary::free_instance::<M, Fmi2>(c, "fmi2FreeInstance") }
 }
 
 // ---- instance functions -----------------------------------------------------------------
@@ -654,7 +343,10 @@ pub unsafe fn get_status<M: Model, T>(
             match answer(kind, inst) {
                 Some(v) => write(value, v, "value").map(|()| fmi2OK),
                 None => {
-                    inst.log(Category::Warning, &format!("{name}: {kind_text} is not available from this FMU"));
+                    inst.log(
+                        Category::Warning,
+                        &named(name, format_args!("{kind_text} is not available from this FMU")),
+                    );
                     Ok(fmi2Discard)
                 }
             }
