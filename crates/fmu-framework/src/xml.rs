@@ -2,9 +2,11 @@
 //! names of causality and variability, the units and types a table uses, the fingerprint of a
 //! description and the drift check of the committed copies.
 
-use quick_xml::events::{BytesEnd, BytesStart, Event};
+use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
 
+use crate::logging::Category;
+use crate::model::DefaultExperiment;
 use crate::variables::{Access, Causality, EnumType, Quantity, Unit, Variability, Variable};
 
 /// The generationTool attribute.
@@ -37,6 +39,66 @@ pub struct Xml {
 }
 
 impl Xml {
+    /// A document with its XML declaration, indented by two spaces.
+    pub fn document() -> Xml {
+        let mut x = Xml { w: Writer::new_with_indent(Vec::new(), b' ', 2) };
+        x.w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None))).expect("Vec");
+        x
+    }
+
+    /// The text, with a final newline.
+    pub fn finish(self) -> String {
+        let mut text = String::from_utf8(self.w.into_inner()).expect("quick-xml writes UTF-8");
+        text.push('\n');
+        text
+    }
+
+    /// `UnitDefinitions`: the same element in FMI 2.0 and 3.0.
+    pub fn unit_definitions(&mut self, units: &[&Unit]) {
+        let x = self;
+        x.open("UnitDefinitions", &[]);
+        for u in units {
+            x.open("Unit", &[("name", u.name)]);
+            let exps = [("kg", u.kg), ("m", u.m), ("s", u.s), ("rad", u.rad)];
+            let texts: Vec<(&str, String)> =
+                exps.iter().filter(|(_, e)| *e != 0).map(|(n, e)| (*n, e.to_string())).collect();
+            let attrs: Vec<(&str, &str)> = texts.iter().map(|(n, e)| (*n, e.as_str())).collect();
+            x.empty("BaseUnit", &attrs);
+            for (name, factor) in u.display {
+                x.empty("DisplayUnit", &[("name", name), ("factor", &num(*factor))]);
+            }
+            x.close("Unit");
+        }
+        x.close("UnitDefinitions");
+    }
+
+    /// `LogCategories`: the framework's categories and logAll.
+    pub fn log_categories(&mut self) {
+        let x = self;
+        x.open("LogCategories", &[]);
+        for c in Category::ALL {
+            x.empty("Category", &[("name", &c.name().to_string_lossy()), ("description", c.description())]);
+        }
+        x.empty(
+            "Category",
+            &[("name", &Category::LOG_ALL.to_string_lossy()), ("description", "All of the categories above")],
+        );
+        x.close("LogCategories");
+    }
+
+    pub fn default_experiment(&mut self, d: &DefaultExperiment) {
+        let x = self;
+        x.empty(
+            "DefaultExperiment",
+            &[
+                ("startTime", &num(d.start_time)),
+                ("stopTime", &num(d.stop_time)),
+                ("tolerance", &num(d.tolerance)),
+                ("stepSize", &num(d.step_size)),
+            ],
+        );
+    }
+
     pub fn open(&mut self, name: &str, attrs: &[(&str, &str)]) {
         let e = BytesStart::new(name).with_attributes(attrs.iter().copied());
         self.w.write_event(Event::Start(e)).expect("writing to a Vec cannot fail");
@@ -72,6 +134,14 @@ pub fn used<M>(table: &[Variable<M>]) -> (Vec<&'static Unit>, Vec<&'static Quant
         }
     }
     (units, quantities, enums)
+}
+
+/// The GUID / instantiation token of a description rendered with an empty token: its
+/// FNV-1a-128 as `{8-4-4-4-12}` hex digits, so any change of a variable, unit, type, default or
+/// capability gives a new token.
+pub fn fingerprint(description: &str) -> String {
+    let hex = format!("{:032x}", fnv1a_128(description.as_bytes()));
+    format!("{{{}-{}-{}-{}-{}}}", &hex[0..8], &hex[8..12], &hex[12..16], &hex[16..20], &hex[20..32])
 }
 
 /// FNV-1a, 128 bit: a stable fingerprint of the canonical description (not a security hash).

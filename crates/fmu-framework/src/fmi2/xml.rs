@@ -1,18 +1,15 @@
 //! The FMI 2.0 modelDescription.xml, generated from the model's variable table.
 
-use quick_xml::events::{BytesDecl, Event};
-use quick_xml::Writer;
+use quick_xml::events::Event;
 
-use crate::logging::Category;
 use crate::model::Model;
 use crate::variables::{check_table, Access, Causality, Initial, Variable};
 pub use crate::xml::GENERATION_TOOL;
-use crate::xml::{causality, check_committed_file, fnv1a_128, num, used, variability, Xml};
+use crate::xml::{causality, check_committed_file, fingerprint, num, used, variability, Xml};
 
 fn render<M: Model>(guid: &str) -> String {
     let table = M::variables();
-    let mut x = Xml { w: Writer::new_with_indent(Vec::new(), b' ', 2) };
-    x.w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None))).expect("Vec");
+    let mut x = Xml::document();
     let caps = M::CAPABILITIES;
     let mut root = vec![
         ("fmiVersion", "2.0"),
@@ -69,20 +66,7 @@ fn render<M: Model>(guid: &str) -> String {
     }
 
     let (units, quantities, enums) = used(table);
-    x.open("UnitDefinitions", &[]);
-    for u in &units {
-        x.open("Unit", &[("name", u.name)]);
-        let exps = [("kg", u.kg), ("m", u.m), ("s", u.s), ("rad", u.rad)];
-        let texts: Vec<(&str, String)> =
-            exps.iter().filter(|(_, e)| *e != 0).map(|(n, e)| (*n, e.to_string())).collect();
-        let attrs: Vec<(&str, &str)> = texts.iter().map(|(n, e)| (*n, e.as_str())).collect();
-        x.empty("BaseUnit", &attrs);
-        for (name, factor) in u.display {
-            x.empty("DisplayUnit", &[("name", name), ("factor", &num(*factor))]);
-        }
-        x.close("Unit");
-    }
-    x.close("UnitDefinitions");
+    x.unit_definitions(&units);
 
     x.open("TypeDefinitions", &[]);
     for q in &quantities {
@@ -105,26 +89,9 @@ fn render<M: Model>(guid: &str) -> String {
     }
     x.close("TypeDefinitions");
 
-    x.open("LogCategories", &[]);
-    for c in Category::ALL {
-        x.empty("Category", &[("name", &c.name().to_string_lossy()), ("description", c.description())]);
-    }
-    x.empty(
-        "Category",
-        &[("name", &Category::LOG_ALL.to_string_lossy()), ("description", "All of the categories above")],
-    );
-    x.close("LogCategories");
+    x.log_categories();
 
-    let d = M::DEFAULT_EXPERIMENT;
-    x.empty(
-        "DefaultExperiment",
-        &[
-            ("startTime", &num(d.start_time)),
-            ("stopTime", &num(d.stop_time)),
-            ("tolerance", &num(d.tolerance)),
-            ("stepSize", &num(d.step_size)),
-        ],
-    );
+    x.default_experiment(&M::DEFAULT_EXPERIMENT);
 
     let index_of = |vr: u32| table.iter().position(|w| w.vr == vr && w.is_real()).expect("checked table") + 1;
     x.open("ModelVariables", &[]);
@@ -213,17 +180,13 @@ fn render<M: Model>(guid: &str) -> String {
     x.close("InitialUnknowns");
     x.close("ModelStructure");
     x.close("fmiModelDescription");
-    let mut text = String::from_utf8(x.w.into_inner()).expect("quick-xml writes UTF-8");
-    text.push('\n');
-    text
+    x.finish()
 }
 
 /// The GUID: a hash of the description rendered with an empty GUID, so that any change of a
 /// variable, unit, type, default or capability gives a new GUID.
 pub fn guid<M: Model>() -> String {
-    let h = fnv1a_128(render::<M>("").as_bytes());
-    let hex = format!("{h:032x}");
-    format!("{{{}-{}-{}-{}-{}}}", &hex[0..8], &hex[8..12], &hex[12..16], &hex[16..20], &hex[20..32])
+    fingerprint(&render::<M>(""))
 }
 
 /// The complete modelDescription.xml of model `M`. Panics on a malformed table, which the
