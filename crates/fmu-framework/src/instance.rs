@@ -13,6 +13,10 @@ use crate::state_blob;
 use crate::state_machine::{Interface, Phase, Rules};
 use crate::variables::{Access, Causality, Field, Scalar, Variability, Variable};
 
+/// The independent variable of an FMI 3.0 getter: its value reference, and how the time is
+/// written in the getter's C type.
+pub type Independent<U> = (u32, fn(f64) -> U);
+
 /// An error of one FMI call: logged, answered with fmi2Error.
 pub type CallResult<T = ()> = Result<T, String>;
 
@@ -281,15 +285,32 @@ impl<M: Model> Instance<M> {
     // anything, so a rejected call changes nothing; lookups are O(1) and allocate nothing.
 
     pub fn get<T: Scalar>(&mut self, vrs: &[u32], out: &mut [T]) -> CallResult {
+        self.get_as::<T, T>(vrs, out, |x| x, None)
+    }
+
+    /// [`Instance::get`] into another C type (FMI 3.0 reads enumerations as Int64), and with
+    /// the independent variable: a value reference `time_vr` reads the instance's time.
+    pub fn get_as<T: Scalar, U>(
+        &mut self,
+        vrs: &[u32],
+        out: &mut [U],
+        convert: fn(T) -> U,
+        time_vr: Option<Independent<U>>,
+    ) -> CallResult {
+        let is_time = |vr: u32| time_vr.is_some_and(|(t, _)| t == vr);
         for &vr in vrs {
-            self.row::<T>(vr)?;
+            if !is_time(vr) {
+                self.row::<T>(vr)?;
+            }
         }
         if !vrs.is_empty() {
             self.refresh()?;
         }
         for (&vr, slot) in vrs.iter().zip(out.iter_mut()) {
-            if let Some((_, field)) = self.lookup::<T>(vr) {
-                *slot = (field.get)(&self.core.model);
+            match (self.lookup::<T>(vr), time_vr) {
+                (Some((_, field)), _) => *slot = convert((field.get)(&self.core.model)),
+                (None, Some((t, time))) if t == vr => *slot = time(self.core.time),
+                (None, _) => {}
             }
         }
         Ok(())
@@ -315,15 +336,29 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn set<T: Scalar>(&mut self, vrs: &[u32], values: &[T]) -> CallResult {
-        for (&vr, &x) in vrs.iter().zip(values) {
+        self.set_as::<T, T>(vrs, values, Some)
+    }
+
+    /// [`Instance::set`] from another C type; `convert` answers None for a value the variable's
+    /// type cannot hold (an Int64 beyond the range of an enumeration's values, say).
+    pub fn set_as<T: Scalar, U: Copy + std::fmt::Display>(
+        &mut self,
+        vrs: &[u32],
+        values: &[U],
+        convert: fn(U) -> Option<T>,
+    ) -> CallResult {
+        for (&vr, &u) in vrs.iter().zip(values) {
             let (row, _) = self.row::<T>(vr)?;
             self.check_settable(row)?;
+            let Some(x) = convert(u) else {
+                return Err(format!("{} = {u} is out of the range of its type", row.name));
+            };
             if let Some(why) = T::refusal(row, x) {
                 return Err(why);
             }
         }
-        for (&vr, &x) in vrs.iter().zip(values) {
-            if let Some((row, field)) = self.lookup::<T>(vr) {
+        for (&vr, &u) in vrs.iter().zip(values) {
+            if let (Some((row, field)), Some(x)) = (self.lookup::<T>(vr), convert(u)) {
                 (field.set)(&mut self.core.model, x);
                 self.note_change(row);
             }

@@ -1,5 +1,5 @@
-//! A framework for FMI 2.0 FMUs in Rust: Co-Simulation, and Model Exchange for models written
-//! as an ODE.
+//! A framework for FMI 2.0 and FMI 3.0 FMUs in Rust: Co-Simulation, and Model Exchange for
+//! models written as an ODE, from one model declaration.
 //!
 //! A model crate implements [`Model`] (plain Rust physics or control law plus its variable
 //! table) and calls [`export_fmu!`] once; the framework provides everything else: the C ABI
@@ -19,8 +19,10 @@ pub mod state_machine;
 pub mod variables;
 pub mod xml;
 
-// FMI 2.0: C types, the C layer, the call table, the logger callback, the description, exports.
+// Each FMI version: C types, the C layer, the call table, the logger callback, the
+// description, the exports. One binary serves both (see `export_fmu!`).
 pub mod fmi2;
+pub mod fmi3;
 
 pub use model::{Capabilities, DefaultExperiment, Experiment, Model, ModelError};
 pub use ode::Ode;
@@ -125,20 +127,26 @@ macro_rules! fmi_enum {
     };
 }
 
-/// Exports the FMI 2.0 API for one model type under the standard names ([`export_fmi2!`]),
-/// plus `fmu_framework_model_description`, which returns the model description this binary was
-/// built with (the packaging tool writes it into the `.fmu`).
+/// Exports the FMI 2.0 and the FMI 3.0 API for one model type under the standard names
+/// ([`export_fmi2!`], [`export_fmi3!`]) from one binary, plus `fmu_framework_model_description`
+/// and `fmu_framework_model_description3`, which return the descriptions this binary was built
+/// with (the packaging tool writes each into its `.fmu`).
+///
+/// One binary serves both editions: the model, its table and its physics are compiled once, so
+/// the two editions cannot drift apart, and the registry of live instances keeps each
+/// edition's instances to its own functions. Each archive carries the description of its own
+/// edition; an importer looks up only the functions of the version and interfaces it declares.
 ///
 /// - `export_fmu!(M)`: a Co-Simulation FMU (every common and Co-Simulation function of
-///   `fmi2Functions.h`). No Model Exchange symbol is exported: an importer learns from the
-///   model description which interfaces a binary serves and looks up only their functions.
+///   `fmi2Functions.h` and `fmi3Functions.h`). No Model Exchange symbol is exported.
 /// - `export_fmu!(M, ode = N)`: a model with an [`Ode<N>`](crate::ode::Ode) face and
 ///   `Capabilities::ODE`: both interfaces in one binary (the Model Exchange functions as well),
-///   and fmi2GetDirectionalDerivative from the face's analytic Jacobian.
+///   and directional (FMI 3.0: also adjoint) derivatives from the face's analytic Jacobian.
 ///
 /// It also gives the FMU crate unit tests: the variable table is well formed, the committed
-/// `modelDescription.xml` beside the crate's manifest is what the code generates (regenerate it with
-/// `UPDATE_MODEL_DESCRIPTIONS=1 cargo test`), and for an Ode face [`ode::check_face`].
+/// `modelDescription.xml` and `modelDescription3.xml` beside the crate's manifest are what the
+/// code generates (regenerate them with `UPDATE_MODEL_DESCRIPTIONS=1 cargo test`), and for an
+/// Ode face [`ode::check_face`].
 #[macro_export]
 macro_rules! export_fmu {
     (@checks $model:ty) => {
@@ -175,6 +183,7 @@ macro_rules! export_fmu {
         );
 
         $crate::export_fmi2!($model);
+        $crate::export_fmi3!($model);
     };
 
     ($model:ty, ode = $n:literal) => {
@@ -197,5 +206,6 @@ macro_rules! export_fmu {
         }
 
         $crate::export_fmi2!($model, ode = $n);
+        $crate::export_fmi3!($model, ode = $n);
     };
 }

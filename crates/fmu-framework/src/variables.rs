@@ -211,7 +211,7 @@ pub enum Access<M> {
 
 /// A value type of the get/set functions: `f64` for Real variables, `i32` for Integer ones
 /// (our Enumerations). One generic accessor per call then serves every type.
-pub trait Scalar: Copy + 'static {
+pub trait Scalar: Copy + std::fmt::Display + 'static {
     /// The type's name, for messages.
     const TYPE: &'static str;
     /// Whether this is the Real type (Real and Integer value references are separate spaces).
