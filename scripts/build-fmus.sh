@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Builds the release libraries of every FMU crate and packages them into dist/*.fmu; also builds
+# Builds the release libraries of every FMU crate and packages them into dist/*.fmu (FMI 2.0) and
+# dist/fmi3/*.fmu (FMI 3.0; the same library serves both editions); also builds
 # the co-simulation loop library of the Python master (crates/cosim-loop) into
 # dist/libcosim_loop.so, where python/flexjoint finds it.
 #

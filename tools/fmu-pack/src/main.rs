@@ -1,13 +1,15 @@
 //! `fmu-pack [--lib-dir DIR] (--all | <ModelIdentifier>...)`: writes `dist/<ModelIdentifier>.fmu`
-//! for each registered FMU (or those named) from `DIR/lib<ModelIdentifier>.so` (default
-//! `target/release`, relative to the workspace). `fmu-pack --list-packages` prints
+//! (FMI 2.0) and `dist/fmi3/<ModelIdentifier>.fmu` (FMI 3.0) for each registered FMU (or those
+//! named) from `DIR/lib<ModelIdentifier>.so` (default `target/release`, relative to the
+//! workspace): one binary serves both editions, so both archives carry the same library. `fmu-pack --list-packages` prints
 //! `-p <package>` for every FMU crate, for `cargo build`, and `--list-identifiers` their model
 //! identifiers. The FMUs are those the crate
 //! manifests register (crates/fmu-registry).
 //!
 //! The model description is taken from the shared library itself (its exported
-//! `fmu_framework_model_description`), so the archive's XML and binary cannot disagree; it must
-//! also equal the committed `modelDescription.xml` beside the FMU's code. The archive is
+//! `fmu_framework_model_description`, `fmu_framework_model_description3`), so the archive's XML
+//! and binary cannot disagree; it must also equal the committed `modelDescription.xml` /
+//! `modelDescription3.xml` beside the FMU's code. The archive is
 //! deterministic: entries sorted, fixed timestamps and permissions, forward slashes, no `./`.
 
 use std::collections::BTreeMap;
@@ -25,15 +27,44 @@ fn workspace_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..").canonicalize().expect("workspace root")
 }
 
-/// The model description compiled into a built FMU library.
-fn description_from_library(library: &Path) -> Result<String, String> {
+/// An FMI version's archive: where its description and binary come from and go.
+struct Edition {
+    /// The framework's export that returns the description (NUL-terminated symbol name).
+    symbol: &'static [u8],
+    /// The committed description beside the FMU's code.
+    committed: &'static str,
+    /// The binaries folder of the platform (FMI 2.0: `linux64`; FMI 3.0: `x86_64-linux`).
+    platform: &'static str,
+    /// The folder of `dist/` the archive goes to.
+    folder: &'static str,
+    label: &'static str,
+}
+
+const EDITIONS: [Edition; 2] = [
+    Edition {
+        symbol: b"fmu_framework_model_description\0",
+        committed: "modelDescription.xml",
+        platform: "linux64",
+        folder: "",
+        label: "FMI 2.0",
+    },
+    Edition {
+        symbol: b"fmu_framework_model_description3\0",
+        committed: "modelDescription3.xml",
+        platform: "x86_64-linux",
+        folder: "fmi3",
+        label: "FMI 3.0",
+    },
+];
+
+/// The model description of one edition compiled into a built FMU library.
+fn description_from_library(library: &Path, symbol: &[u8]) -> Result<String, String> {
     // SAFETY: the library is one of ours, built by this workspace; loading it runs no
     // initializers beyond Rust's own, and the symbol has the signature the framework exports.
     unsafe {
         let lib = libloading::Library::new(library).map_err(|e| format!("cannot load {}: {e}", library.display()))?;
-        let f: libloading::Symbol<unsafe extern "C" fn() -> *const c_char> = lib
-            .get(b"fmu_framework_model_description\0")
-            .map_err(|e| format!("{} exports no model description: {e}", library.display()))?;
+        let f: libloading::Symbol<unsafe extern "C" fn() -> *const c_char> =
+            lib.get(symbol).map_err(|e| format!("{} exports no model description: {e}", library.display()))?;
         let p = f();
         if p.is_null() {
             return Err("the library returned no model description".into());
@@ -52,10 +83,13 @@ struct Row {
     attrs: BTreeMap<String, String>,
 }
 
+/// The rows of either edition: FMI 2.0's `ScalarVariable` with its typed child, FMI 3.0's
+/// typed elements directly under `ModelVariables`.
 fn variables(xml: &str) -> Result<Vec<Row>, String> {
     let mut reader = quick_xml::Reader::from_str(xml);
     let mut rows = Vec::new();
     let mut current: Option<Row> = None;
+    let mut in_variables = false;
     loop {
         match reader.read_event().map_err(|e| format!("model description: {e}"))? {
             Event::Start(e) | Event::Empty(e) => {
@@ -68,8 +102,12 @@ fn variables(xml: &str) -> Result<Vec<Row>, String> {
                         .unwrap_or_default();
                     (key, value)
                 });
-                if name == "ScalarVariable" {
+                if name == "ModelVariables" {
+                    in_variables = true;
+                } else if name == "ScalarVariable" {
                     current = Some(Row { attrs: attrs.collect() });
+                } else if in_variables && current.is_none() && (name == "Float64" || name == "Enumeration") {
+                    rows.push(Row { attrs: attrs.collect() });
                 } else if let Some(row) = current.as_mut() {
                     if name == "Real" || name == "Enumeration" {
                         row.attrs.extend(attrs);
@@ -77,6 +115,7 @@ fn variables(xml: &str) -> Result<Vec<Row>, String> {
                 }
             }
             Event::End(e) if e.name().into_inner() == "ScalarVariable" => rows.extend(current.take()),
+            Event::End(e) if e.name().into_inner() == "ModelVariables" => in_variables = false,
             Event::Eof => break,
             _ => {}
         }
@@ -84,7 +123,7 @@ fn variables(xml: &str) -> Result<Vec<Row>, String> {
     Ok(rows)
 }
 
-fn documentation(model: &str, xml: &str, equations: &str) -> Result<String, String> {
+fn documentation(model: &str, xml: &str, equations: &str, label: &str) -> Result<String, String> {
     let mut table = String::new();
     for row in variables(xml)? {
         let get = |k: &str| escape(row.attrs.get(k).map(String::as_str).unwrap_or(""));
@@ -109,15 +148,15 @@ table{{border-collapse:collapse}}td,th{{border:1px solid #bbb;padding:0.2em 0.5e
 pre{{background:#f4f4f4;padding:0.6em}}</style></head>\n<body>\n<h1>{model}</h1>\n{equations}\n\
 <h2>Variables</h2>\n<table>\n<tr><th>name</th><th>vr</th><th>causality</th><th>variability</th><th>unit</th>\
 <th>start</th><th>min</th><th>max</th><th>description</th></tr>\n{table}</table>\n\
-<p>FMI 2.0 Co-Simulation, generated by the fmu-framework from the model's variable table.</p>\n</body>\n</html>\n"
+<p>{label} Co-Simulation, generated by the fmu-framework from the model's variable table.</p>\n</body>\n</html>\n"
     ))
 }
 
-fn pack(root: &Path, lib_dir: &Path, fmu: &FmuCrate) -> Result<PathBuf, String> {
+fn pack(root: &Path, lib_dir: &Path, fmu: &FmuCrate, edition: &Edition) -> Result<PathBuf, String> {
     let model = fmu.identifier.as_str();
     let library = root.join(lib_dir).join(format!("lib{model}.so"));
-    let xml = description_from_library(&library)?;
-    let committed_path = fmu.model_description();
+    let xml = description_from_library(&library, edition.symbol)?;
+    let committed_path = fmu.dir.join(edition.committed);
     let committed = std::fs::read_to_string(&committed_path).unwrap_or_default();
     if committed != xml {
         return Err(format!(
@@ -133,10 +172,11 @@ fn pack(root: &Path, lib_dir: &Path, fmu: &FmuCrate) -> Result<PathBuf, String> 
 
     let mut entries: BTreeMap<String, (Vec<u8>, u32)> = BTreeMap::new();
     entries.insert("modelDescription.xml".into(), (xml.clone().into_bytes(), 0o644));
-    entries.insert(format!("binaries/linux64/{model}.so"), (binary, 0o755));
-    entries.insert("documentation/index.html".into(), (documentation(model, &xml, &equations)?.into_bytes(), 0o644));
+    entries.insert(format!("binaries/{}/{model}.so", edition.platform), (binary, 0o755));
+    let page = documentation(model, &xml, &equations, edition.label)?;
+    entries.insert("documentation/index.html".into(), (page.into_bytes(), 0o644));
 
-    let dist = root.join("dist");
+    let dist = root.join("dist").join(edition.folder);
     std::fs::create_dir_all(&dist).map_err(|e| e.to_string())?;
     let out = dist.join(format!("{model}.fmu"));
     let file = std::fs::File::create(&out).map_err(|e| format!("{}: {e}", out.display()))?;
@@ -209,11 +249,13 @@ fn main() -> ExitCode {
         }
     };
     for fmu in chosen {
-        match pack(&root, &lib_dir, fmu) {
-            Ok(path) => println!("wrote {}", path.strip_prefix(&root).unwrap_or(&path).display()),
-            Err(e) => {
-                eprintln!("fmu-pack: {}: {e}", fmu.identifier);
-                return ExitCode::FAILURE;
+        for edition in &EDITIONS {
+            match pack(&root, &lib_dir, fmu, edition) {
+                Ok(path) => println!("wrote {}", path.strip_prefix(&root).unwrap_or(&path).display()),
+                Err(e) => {
+                    eprintln!("fmu-pack: {}: {}: {e}", fmu.identifier, edition.label);
+                    return ExitCode::FAILURE;
+                }
             }
         }
     }
