@@ -7,7 +7,8 @@
 ///
 /// - `export_fmi3!(M)`: every common and Co-Simulation function of `fmi3Functions.h` (and
 ///   fmi3InstantiateModelExchange / ScheduledExecution refusing), directional and adjoint
-///   derivatives refusing;
+///   derivatives refusing, and the Model Exchange functions refusing (importers such as fmpy
+///   bind every function of the header, whatever the interfaces);
 /// - `export_fmi3!(M, ode = N)`: also the Model Exchange functions, and both derivatives from
 ///   the Ode face's analytic Jacobian.
 ///
@@ -786,6 +787,91 @@ macro_rules! export_fmi3 {
             ) -> fmi3Status {
                 // SAFETY: forwarded unchanged; `abi::not_provided`'s precondition is this function's own.
                 unsafe { abi::not_provided::<M>(c, Call::GetDirectionalDerivative, "fmi3GetAdjointDerivative", "providesAdjointDerivatives=\"false\"") }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(c: fmi3Instance) -> fmi3Status {
+                // SAFETY: forwarded unchanged; `abi::not_provided`'s precondition is this function's own.
+                unsafe { abi::not_provided::<M>(c, Call::EnterContinuousTimeMode, "fmi3EnterContinuousTimeMode", "no Model Exchange") }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
+                c: fmi3Instance,
+                _no_set_prior: fmi3Boolean,
+                _enter_event_mode: *mut fmi3Boolean,
+                _terminate_simulation: *mut fmi3Boolean,
+            ) -> fmi3Status {
+                // SAFETY: forwarded unchanged; `abi::not_provided`'s precondition is this function's own.
+                unsafe { abi::not_provided::<M>(c, Call::CompletedIntegratorStep, "fmi3CompletedIntegratorStep", "no Model Exchange") }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3SetTime(c: fmi3Instance, _time: fmi3Float64) -> fmi3Status {
+                // SAFETY: forwarded unchanged; `abi::not_provided`'s precondition is this function's own.
+                unsafe { abi::not_provided::<M>(c, Call::SetTime, "fmi3SetTime", "no Model Exchange") }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3SetContinuousStates(
+                c: fmi3Instance,
+                _x: *const fmi3Float64,
+                _nx: usize,
+            ) -> fmi3Status {
+                // SAFETY: forwarded unchanged; `abi::not_provided`'s precondition is this function's own.
+                unsafe { abi::not_provided::<M>(c, Call::SetContinuousStates, "fmi3SetContinuousStates", "no Model Exchange") }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
+                c: fmi3Instance,
+                _derivatives: *mut fmi3Float64,
+                _nx: usize,
+            ) -> fmi3Status {
+                // SAFETY: forwarded unchanged; `abi::not_provided`'s precondition is this function's own.
+                unsafe { abi::not_provided::<M>(c, Call::GetContinuousStateDerivatives, "fmi3GetContinuousStateDerivatives", "no Model Exchange") }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetEventIndicators(
+                c: fmi3Instance,
+                _indicators: *mut fmi3Float64,
+                _ni: usize,
+            ) -> fmi3Status {
+                // SAFETY: forwarded unchanged; `abi::not_provided`'s precondition is this function's own.
+                unsafe { abi::not_provided::<M>(c, Call::GetEventIndicators, "fmi3GetEventIndicators", "no Model Exchange") }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetContinuousStates(
+                c: fmi3Instance,
+                _x: *mut fmi3Float64,
+                _nx: usize,
+            ) -> fmi3Status {
+                // SAFETY: forwarded unchanged; `abi::not_provided`'s precondition is this function's own.
+                unsafe { abi::not_provided::<M>(c, Call::GetContinuousStates, "fmi3GetContinuousStates", "no Model Exchange") }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
+                c: fmi3Instance,
+                _nominals: *mut fmi3Float64,
+                _nx: usize,
+            ) -> fmi3Status {
+                // SAFETY: forwarded unchanged; `abi::not_provided`'s precondition is this function's own.
+                unsafe { abi::not_provided::<M>(c, Call::GetNominalsOfContinuousStates, "fmi3GetNominalsOfContinuousStates", "no Model Exchange") }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(c: fmi3Instance, _n: *mut usize) -> fmi3Status {
+                // SAFETY: forwarded unchanged; `abi::not_provided`'s precondition is this function's own.
+                unsafe { abi::not_provided::<M>(c, Call::GetNumberOf, "fmi3GetNumberOfEventIndicators", "no Model Exchange") }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(c: fmi3Instance, _n: *mut usize) -> fmi3Status {
+                // SAFETY: forwarded unchanged; `abi::not_provided`'s precondition is this function's own.
+                unsafe { abi::not_provided::<M>(c, Call::GetNumberOf, "fmi3GetNumberOfContinuousStates", "no Model Exchange") }
             }
         };
     };
