@@ -1,0 +1,129 @@
+//! Cost of the FMI 3.0 calls beside the FMI 2.0 ones, through the C ABI of the same library.
+//!
+//! `cargo run --release -p abi-tests --example fmi3_bench` (loads target/release libraries;
+//! build them first with scripts/build-fmus.sh or `cargo build --release`).
+#![allow(dead_code)] // the shared harness serves the tests too
+
+#[path = "../tests/common/mod.rs"]
+mod common;
+
+use std::time::Instant;
+
+use abi_tests::fmi3::{Fmu3, Instance, OK};
+use common::Fmu;
+
+/// Median of `f` over `reps` runs, in nanoseconds per call for `calls` calls per run.
+fn median_ns(reps: usize, calls: usize, mut f: impl FnMut()) -> f64 {
+    let mut runs: Vec<f64> = (0..reps)
+        .map(|_| {
+            let t0 = Instant::now();
+            f();
+            t0.elapsed().as_secs_f64() * 1e9 / calls as f64
+        })
+        .collect();
+    runs.sort_by(f64::total_cmp);
+    runs[reps / 2]
+}
+
+fn running(fmu: &Fmu3) -> Instance<'_> {
+    let i = Instance::co_simulation(fmu);
+    assert_eq!(i.enter_initialization_mode(), OK);
+    // SAFETY: header-typed call on a live instance.
+    assert_eq!(unsafe { fmu.lib.fmi3ExitInitializationMode(i.c) }, OK);
+    i
+}
+
+fn plant_step(h: f64) {
+    let steps = (2.0 / h).round() as usize;
+    let two = Fmu::load("FlexibleJointPlant");
+    let three = Fmu3::open("FlexibleJointPlant", &two.path);
+    let ns2 = median_ns(7, steps, || {
+        let inst = two.instantiate("bench");
+        inst.initialize(None, &[("tau_m", 0.1)]);
+        for k in 0..steps {
+            assert_eq!(inst.do_step(k as f64 * h, h), 0);
+        }
+    });
+    let tau = three.vr("tau_m");
+    let ns3 = median_ns(7, steps, || {
+        let i = Instance::co_simulation(&three);
+        let (mut b, mut last) = (false, 0.0);
+        // SAFETY: header-typed calls on a live instance with valid pointers.
+        unsafe {
+            assert_eq!(three.lib.fmi3SetFloat64(i.c, &tau, 1, &0.1, 1), OK);
+            assert_eq!(i.enter_initialization_mode(), OK);
+            assert_eq!(three.lib.fmi3ExitInitializationMode(i.c), OK);
+            for k in 0..steps {
+                let status = three.lib.fmi3DoStep(i.c, k as f64 * h, h, false, &mut b, &mut b, &mut b, &mut last);
+                assert_eq!(status, OK);
+            }
+        }
+    });
+    println!("plant doStep h = {h:<6}  fmi2DoStep {ns2:8.0} ns   fmi3DoStep {ns3:8.0} ns");
+}
+
+fn controller_calls() {
+    let two = Fmu::load("FlexibleJointController");
+    let three = Fmu3::open("FlexibleJointController", &two.path);
+    let names = ["theta_ref", "omega_ref", "theta_l", "omega_l", "omega_m"];
+    let n = 200_000;
+    let mut x = [1.0, 0.0, 0.0, 0.0, 0.0];
+    let (inputs2, out2): (Vec<u32>, [u32; 1]) = (names.iter().map(|v| two.vr(v)).collect(), [two.vr("tau_m")]);
+    let (inputs3, out3): (Vec<u32>, [u32; 1]) = (names.iter().map(|v| three.vr(v)).collect(), [three.vr("tau_m")]);
+    let inst = two.instantiate("bench");
+    inst.initialize(None, &[]);
+    let i = running(&three);
+    let mut value = [0.0];
+    let set2 = median_ns(5, n, || {
+        for k in 0..n {
+            x[2] = k as f64 * 1e-6;
+            inst.set_real(&inputs2, &x);
+        }
+    });
+    // SAFETY (both loops below): header-typed calls on live instances, arrays as long as stated.
+    let set3 = median_ns(5, n, || {
+        for k in 0..n {
+            x[2] = k as f64 * 1e-6;
+            unsafe { three.lib.fmi3SetFloat64(i.c, inputs3.as_ptr(), 5, x.as_ptr(), 5) };
+        }
+    });
+    let get2 = median_ns(5, n, || {
+        for _ in 0..n {
+            // SAFETY: a live instance, arrays of length 1.
+            unsafe { (inst.api().fmi2GetReal)(inst.c, out2.as_ptr(), 1, value.as_mut_ptr()) };
+        }
+    });
+    let get3 = median_ns(5, n, || {
+        for _ in 0..n {
+            // SAFETY: a live instance, arrays of length 1.
+            unsafe { three.lib.fmi3GetFloat64(i.c, out3.as_ptr(), 1, value.as_mut_ptr(), 1) };
+        }
+    });
+    let (mut t2, mut t3, mut b, mut last) = (0.0, 0.0, false, 0.0);
+    let step2 = median_ns(5, n, || {
+        for _ in 0..n {
+            inst.do_step(t2, 1e-3);
+            t2 += 1e-3;
+        }
+    });
+    let step3 = median_ns(5, n, || {
+        for _ in 0..n {
+            // SAFETY: a live instance with valid output pointers.
+            unsafe { three.lib.fmi3DoStep(i.c, t3, 1e-3, false, &mut b, &mut b, &mut b, &mut last) };
+            t3 += 1e-3;
+        }
+    });
+    println!("controller set 5 inputs   fmi2SetReal {set2:6.0} ns   fmi3SetFloat64 {set3:6.0} ns");
+    println!("controller get tau_m      fmi2GetReal {get2:6.0} ns   fmi3GetFloat64 {get3:6.0} ns");
+    println!("controller doStep 1 ms    fmi2DoStep  {step2:6.0} ns   fmi3DoStep     {step3:6.0} ns");
+}
+
+fn main() {
+    if std::env::var_os("FMU_LIB_DIR").is_none() {
+        std::env::set_var("FMU_LIB_DIR", common::workspace_root().join("target/release"));
+    }
+    for h in [1e-4, 1e-3, 1e-2] {
+        plant_step(h);
+    }
+    controller_calls();
+}
