@@ -13,9 +13,9 @@ use crate::state_blob;
 use crate::state_machine::{Interface, Phase, Rules};
 use crate::variables::{Access, Causality, Field, Scalar, Variability, Variable};
 
-/// The independent variable of an FMI 3.0 getter: its value reference, and how the time is
-/// written in the getter's C type.
-pub type Independent<U> = (u32, fn(f64) -> U);
+/// The independent variable of an FMI 3.0 getter: its value reference (asked only for a value
+/// reference the table does not have), and how the time is written in the getter's C type.
+pub type Independent<U> = (fn() -> u32, fn(f64) -> U);
 
 /// An error of one FMI call: logged, answered with fmi2Error.
 pub type CallResult<T = ()> = Result<T, String>;
@@ -297,9 +297,9 @@ impl<M: Model> Instance<M> {
         convert: fn(T) -> U,
         time_vr: Option<Independent<U>>,
     ) -> CallResult {
-        let is_time = |vr: u32| time_vr.is_some_and(|(t, _)| t == vr);
+        let is_time = |vr: u32| time_vr.is_some_and(|(t, _)| t() == vr);
         for &vr in vrs {
-            if !is_time(vr) {
+            if self.lookup::<T>(vr).is_none() && !is_time(vr) {
                 self.row::<T>(vr)?;
             }
         }
@@ -309,7 +309,7 @@ impl<M: Model> Instance<M> {
         for (&vr, slot) in vrs.iter().zip(out.iter_mut()) {
             match (self.lookup::<T>(vr), time_vr) {
                 (Some((_, field)), _) => *slot = convert((field.get)(&self.core.model)),
-                (None, Some((t, time))) if t == vr => *slot = time(self.core.time),
+                (None, Some((_, time))) => *slot = time(self.core.time),
                 (None, _) => {}
             }
         }

@@ -74,10 +74,12 @@ fn controller_calls() {
     inst.initialize(None, &[]);
     let i = running(&three);
     let mut value = [0.0];
+    // Both editions through the raw C calls (no harness helper in the timed loop).
     let set2 = median_ns(5, n, || {
         for k in 0..n {
             x[2] = k as f64 * 1e-6;
-            inst.set_real(&inputs2, &x);
+            // SAFETY: a live instance, arrays of length 5.
+            unsafe { (inst.api().fmi2SetReal)(inst.c, inputs2.as_ptr(), 5, x.as_ptr()) };
         }
     });
     // SAFETY (both loops below): header-typed calls on live instances, arrays as long as stated.

@@ -321,7 +321,7 @@ pub unsafe fn get<M: Model, T: Scalar, U>(
     unsafe {
         with::<M>(c, Call::Get, name, |inst| {
             check_n_values(n, n_values)?;
-            let time = time.map(|t| (time_vr::<M>(), t));
+            let time = time.map(|t| (time_vr::<M> as fn() -> u32, t));
             inst.get_as(slice(vr, n, "valueReferences")?, slice_mut(value, n, "values")?, convert, time)
         })
     }
@@ -349,10 +349,16 @@ pub unsafe fn set<M: Model, T: Scalar, U: Copy + std::fmt::Display>(
             check_n_values(n, n_values)?;
             let vrs = slice(vr, n, "valueReferences")?;
             let values = slice(value, n, "values")?;
-            if vrs.contains(&time_vr::<M>()) {
-                return Err("time is the independent variable and cannot be set".into());
-            }
-            inst.set_as(vrs, values, convert)
+            // `time` is no row of the table, so the setter refuses it before changing anything;
+            // the message then says why.
+            inst.set_as(vrs, values, convert).map_err(|e| {
+                let time = time_vr::<M>();
+                if e.starts_with(&format!("unknown value reference {time} ")) {
+                    format!("value reference {time} is time, the independent variable: it cannot be set")
+                } else {
+                    e
+                }
+            })
         })
     }
 }
