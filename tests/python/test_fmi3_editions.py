@@ -202,3 +202,18 @@ def test_fmi3_model_exchange_with_cvode_follows_co_simulation(identifier):
     assert max(abs(cs[n]).max() for n in names) > 1e-2, "the input moves the plant"
     worst = max(float(np.max(np.abs(me[n] - cs[n]))) for n in names if "theta" in n or n.startswith("q"))
     assert worst <= 1e-6, worst
+
+
+@pytest.mark.parametrize("identifier", IDENTIFIERS)
+def test_both_archives_carry_the_same_library_deterministically(identifier):
+    import zipfile
+
+    with zipfile.ZipFile(DIST / f"{identifier}.fmu") as two, zipfile.ZipFile(fmi3_path(identifier)) as three:
+        assert three.namelist() == sorted(three.namelist()), "entries sorted"
+        assert all(i.date_time == (1980, 1, 1, 0, 0, 0) for i in three.infolist()), "fixed timestamps"
+        binary2 = two.read(f"binaries/linux64/{identifier}.so")
+        binary3 = three.read(f"binaries/x86_64-linux/{identifier}.so")
+        assert binary2 == binary3, "one library serves both editions (and so has the same glibc symbol versions)"
+        md = three.read("modelDescription.xml").decode()
+        committed = (DIST.parent / "fmus").glob("*/modelDescription3.xml")
+        assert md in [p.read_text() for p in committed], "the archive's description is a committed one"
