@@ -1,5 +1,5 @@
 //! `FlexibleJointArm2Controller`: paper 2's variable-structure controller with fast-mode
-//! damping for a two-link arm with elastic joints, as an FMI 2.0 Co-Simulation FMU.
+//! damping for a two-link arm with elastic joints, as a Co-Simulation FMU in FMI 2.0 and FMI 3.0.
 #![allow(non_snake_case)] // the library is named after the model identifier
 #![deny(unsafe_code)] // the C boundary is fmu-framework's; export_fmu! allows what it generates
 

@@ -1,5 +1,6 @@
 //! `FlexibleJointArm2`: a planar two-link arm in the vertical plane with elastic joints
-//! (Spong's model; paper 2, eqs. 1–2; docs/model.md §4), as an FMI 2.0 FMU for Co-Simulation and Model Exchange.
+//! (Spong's model; paper 2, eqs. 1–2; docs/model.md §4), as an FMU for Co-Simulation and Model
+//! Exchange in FMI 2.0 and FMI 3.0.
 #![allow(non_snake_case)] // the library is named after the model identifier
 #![deny(unsafe_code)] // the C boundary is fmu-framework's; export_fmu! allows what it generates
 

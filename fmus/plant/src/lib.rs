@@ -1,5 +1,6 @@
 //! `FlexibleJointPlant`: a single-link robot arm with a flexible joint (two-mass model),
-//! as an FMI 2.0 FMU for Co-Simulation and Model Exchange. See `docs/model.md` §1 and paper 1, eqs. 1–3.
+//! as an FMU for Co-Simulation and Model Exchange in FMI 2.0 and FMI 3.0. See `docs/model.md` §1
+//! and paper 1, eqs. 1–3.
 #![allow(non_snake_case)] // the library is named after the model identifier
 #![deny(unsafe_code)] // the C boundary is fmu-framework's; export_fmu! allows what it generates
 
