@@ -421,3 +421,98 @@ pub fn model_description_ptr(
     catch_unwind(AssertUnwindSafe(|| cache.get_or_init(|| CString::new(xml()).unwrap_or_default()).as_ptr()))
         .unwrap_or(std::ptr::null())
 }
+
+// ---- the work of calls whose C form is the same in every version -------------------------
+// Each runs inside a version's `with` (which names the function); `label` is the name the
+// version's header gives the pointer (FMI 2.0 "FMUstate", FMI 3.0 "FMUState").
+
+/// Set/GetDebugLogging's work: `n` category names, then the switch.
+///
+/// # Safety
+/// `categories` holds `n` NUL-terminated strings (NULL, alignment and length are checked).
+pub unsafe fn debug_logging<M: Model>(
+    inst: &mut Instance<M>,
+    on: bool,
+    categories: *const *const c_char,
+    n: usize,
+) -> CallResult {
+    // SAFETY: forwarded precondition; `slice` and `string` check NULL, alignment and length.
+    let names = unsafe { slice(categories, n, "categories") }?;
+    // SAFETY: as above, for each name.
+    let names: Vec<&CStr> =
+        names.iter().map(|&s| unsafe { string(s, "a category name") }).collect::<CallResult<_>>()?;
+    inst.set_debug_logging(on, &names)
+}
+
+/// GetFMUState's work: `*state` NULL asks for a new state, else one of ours is overwritten.
+///
+/// # Safety
+/// `state` is NULL or points to a state pointer (checked: NULL, alignment).
+pub unsafe fn get_fmu_state<M: Model>(inst: &mut Instance<M>, state: *mut *mut c_void, label: &str) -> CallResult {
+    // SAFETY: forwarded precondition; `read`/`write` check NULL and alignment.
+    unsafe {
+        let existing = read(state, label)?;
+        let address = inst.get_fmu_state(existing as usize)?;
+        write(state, address as *mut c_void, label)
+    }
+}
+
+/// FreeFMUState's work: NULL is a no-op; `*state` becomes NULL.
+///
+/// # Safety
+/// As [`get_fmu_state`].
+pub unsafe fn free_fmu_state<M: Model>(inst: &mut Instance<M>, state: *mut *mut c_void, label: &str) -> CallResult {
+    if state.is_null() {
+        return Ok(());
+    }
+    // SAFETY: forwarded precondition; `read`/`write` check alignment.
+    unsafe {
+        inst.free_fmu_state(read(state, label)? as usize)?;
+        write(state, std::ptr::null_mut(), label)
+    }
+}
+
+/// SerializedFMUStateSize's work.
+///
+/// # Safety
+/// `size` is NULL or writable (checked).
+pub unsafe fn serialized_size<M: Model>(inst: &Instance<M>, state: *mut c_void, size: *mut usize) -> CallResult {
+    let bytes = inst.serialize_fmu_state(state as usize)?;
+    // SAFETY: forwarded precondition; `write` checks NULL and alignment.
+    unsafe { write(size, bytes.len(), "size") }
+}
+
+/// SerializeFMUState's work: at most `size` bytes are written.
+///
+/// # Safety
+/// `buffer` holds `size` writable bytes (NULL and length checked).
+pub unsafe fn serialize<M: Model>(inst: &Instance<M>, state: *mut c_void, buffer: *mut u8, size: usize) -> CallResult {
+    let bytes = inst.serialize_fmu_state(state as usize)?;
+    if size < bytes.len() {
+        return Err(format!("buffer of {size} bytes is smaller than the state ({})", bytes.len()));
+    }
+    // SAFETY: forwarded precondition; `slice_mut` checks NULL, alignment and length.
+    unsafe { slice_mut(buffer, bytes.len(), "serializedState") }?.copy_from_slice(&bytes);
+    Ok(())
+}
+
+/// DeserializeFMUState's work: always a new state (FMI 2.0 §2.1.8: "constructs a copy").
+///
+/// # Safety
+/// `bytes` holds `size` readable bytes, `state` is writable (both checked before the work).
+pub unsafe fn deserialize<M: Model>(
+    inst: &mut Instance<M>,
+    bytes: *const u8,
+    size: usize,
+    state: *mut *mut c_void,
+    label: &str,
+) -> CallResult {
+    // SAFETY: forwarded precondition; `slice`/`write` check NULL, alignment and length.
+    unsafe {
+        let data = slice(bytes, size, "serializedState")?;
+        // Checked before the work, so that a bad pointer changes nothing.
+        check_array(state.cast_const(), 1, label)?;
+        let address = inst.deserialize_fmu_state(data)?;
+        write(state, address as *mut c_void, label)
+    }
+}

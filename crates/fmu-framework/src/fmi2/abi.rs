@@ -145,13 +145,10 @@ pub unsafe fn set_debug_logging<M: Model>(
     categories: *const fmi2String,
 ) -> fmi2Status {
     // SAFETY: `with` dereferences `c` only if it is a live instance of `M`;
-    // `categories` holds `n` NUL-terminated strings (the precondition; `slice` and `string` check NULL,
-    // alignment and length).
+    // `categories` holds `n` NUL-terminated strings (the precondition; `debug_logging` checks).
     unsafe {
         with::<M>(c, Call::SetDebugLogging, "fmi2SetDebugLogging", |inst| {
-            let names = slice(categories, n, "categories")?;
-            let names: Vec<&CStr> = names.iter().map(|&s| string(s, "a category name")).collect::<CallResult<_>>()?;
-            inst.set_debug_logging(logging_on != fmi2False, &names)
+            boundary::debug_logging(inst, logging_on != fmi2False, categories, n)
         })
     }
 }
@@ -359,13 +356,7 @@ pub unsafe fn get_status<M: Model, T>(
 pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     // SAFETY: `with` dereferences `c` only if it is a live instance of `M`;
     // `state` is NULL or points to an `fmi2FMUstate` (the precondition; `read`/`write` check NULL, alignment).
-    unsafe {
-        with::<M>(c, Call::FmuState, "fmi2GetFMUstate", |inst| {
-            let existing = read(state, "FMUstate")?;
-            let address = inst.get_fmu_state(existing as usize)?;
-            write(state, address as fmi2FMUstate, "FMUstate")
-        })
-    }
+    unsafe { with::<M>(c, Call::FmuState, "fmi2GetFMUstate", |inst| boundary::get_fmu_state(inst, state, "FMUstate")) }
 }
 
 /// # Safety
@@ -382,13 +373,7 @@ pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstat
     // SAFETY: `with` dereferences `c` only if it is a live instance of `M`;
     // `state` is NULL or points to an `fmi2FMUstate` (the precondition; `read`/`write` check alignment).
     unsafe {
-        with::<M>(c, Call::FmuState, "fmi2FreeFMUstate", |inst| {
-            if state.is_null() {
-                return Ok(());
-            }
-            inst.free_fmu_state(read(state, "FMUstate")? as usize)?;
-            write(state, std::ptr::null_mut(), "FMUstate")
-        })
+        with::<M>(c, Call::FmuState, "fmi2FreeFMUstate", |inst| boundary::free_fmu_state(inst, state, "FMUstate"))
     }
 }
 
@@ -402,10 +387,7 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
     // SAFETY: `with` dereferences `c` only if it is a live instance of `M`;
     // `state` is only looked up; `size` is NULL or writable (the precondition; `write` checks).
     unsafe {
-        with::<M>(c, Call::FmuState, "fmi2SerializedFMUstateSize", |inst| {
-            let bytes = inst.serialize_fmu_state(state as usize)?;
-            write(size, bytes.len(), "size")
-        })
+        with::<M>(c, Call::FmuState, "fmi2SerializedFMUstateSize", |inst| boundary::serialized_size(inst, state, size))
     }
 }
 
@@ -421,13 +403,7 @@ pub unsafe fn serialize_fmu_state<M: Model>(
     // `buffer` holds `size` writable bytes and at most `size` are written (the precondition; `slice_mut` checks).
     unsafe {
         with::<M>(c, Call::FmuState, "fmi2SerializeFMUstate", |inst| {
-            let bytes = inst.serialize_fmu_state(state as usize)?;
-            if size < bytes.len() {
-                return Err(format!("buffer of {size} bytes is smaller than the state ({})", bytes.len()));
-            }
-            let out = slice_mut(buffer.cast::<u8>(), bytes.len(), "serializedState")?;
-            out.copy_from_slice(&bytes);
-            Ok(())
+            boundary::serialize(inst, state, buffer.cast::<u8>(), size)
         })
     }
 }
@@ -446,11 +422,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     // NULL and alignment).
     unsafe {
         with::<M>(c, Call::FmuState, "fmi2DeSerializeFMUstate", |inst| {
-            let data = slice(bytes.cast::<u8>(), size, "serializedState")?;
-            // Checked before the work, so that a bad pointer changes nothing.
-            check_array(state.cast_const(), 1, "FMUstate")?;
-            let address = inst.deserialize_fmu_state(data)?;
-            write(state, address as fmi2FMUstate, "FMUstate")
+            boundary::deserialize(inst, bytes.cast::<u8>(), size, state, "FMUstate")
         })
     }
 }

@@ -4,7 +4,7 @@
 //! instance method through [`boundary::with`], which owns the registry lookup, the
 //! state-machine check ([`Call`]), the panic guard and the error message.
 
-use std::ffi::{c_char, CStr};
+use std::ffi::c_char;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::Arc;
 
@@ -12,7 +12,7 @@ use super::ffi::*;
 use super::logging::Fmi3Sink;
 use super::state_machine::{Call, Interface};
 use super::xml::{check_table3, time_vr};
-use crate::boundary::{self, check_array, named, read, slice, slice_mut, string, write, Edition, Instantiation};
+use crate::boundary::{self, check_array, named, slice, slice_mut, string, write, Edition, Instantiation};
 use crate::instance::{CallResult, Instance};
 use crate::logging::{Category, Num, Sink};
 use crate::model::Model;
@@ -235,13 +235,10 @@ pub unsafe fn set_debug_logging<M: Model>(
     categories: *const fmi3String,
 ) -> fmi3Status {
     // SAFETY: `with` dereferences `c` only if it is a live instance of `M`;
-    // `categories` holds `n` NUL-terminated strings (the precondition; `slice` and `string` check NULL,
-    // alignment and length).
+    // `categories` holds `n` NUL-terminated strings (the precondition; `debug_logging` checks).
     unsafe {
         with::<M>(c, Call::SetDebugLogging, "fmi3SetDebugLogging", |inst| {
-            let names = slice(categories, n, "categories")?;
-            let names: Vec<&CStr> = names.iter().map(|&s| string(s, "a category name")).collect::<CallResult<_>>()?;
-            inst.set_debug_logging(logging_on != fmi3False, &names)
+            boundary::debug_logging(inst, logging_on != fmi3False, categories, n)
         })
     }
 }
@@ -552,13 +549,7 @@ pub unsafe fn not_provided<M: Model>(
 pub unsafe fn get_fmu_state<M: Model>(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
     // SAFETY: `with` dereferences `c` only if it is a live instance of `M`;
     // `state` is NULL or points to an `fmi3FMUState` (the precondition; `read`/`write` check NULL, alignment).
-    unsafe {
-        with::<M>(c, Call::FmuState, "fmi3GetFMUState", |inst| {
-            let existing = read(state, "FMUState")?;
-            let address = inst.get_fmu_state(existing as usize)?;
-            write(state, address as fmi3FMUState, "FMUState")
-        })
-    }
+    unsafe { with::<M>(c, Call::FmuState, "fmi3GetFMUState", |inst| boundary::get_fmu_state(inst, state, "FMUState")) }
 }
 
 /// # Safety
@@ -575,13 +566,7 @@ pub unsafe fn free_fmu_state<M: Model>(c: fmi3Instance, state: *mut fmi3FMUState
     // SAFETY: `with` dereferences `c` only if it is a live instance of `M`;
     // `state` is NULL or points to an `fmi3FMUState` (the precondition; `read`/`write` check alignment).
     unsafe {
-        with::<M>(c, Call::FmuState, "fmi3FreeFMUState", |inst| {
-            if state.is_null() {
-                return Ok(());
-            }
-            inst.free_fmu_state(read(state, "FMUState")? as usize)?;
-            write(state, std::ptr::null_mut(), "FMUState")
-        })
+        with::<M>(c, Call::FmuState, "fmi3FreeFMUState", |inst| boundary::free_fmu_state(inst, state, "FMUState"))
     }
 }
 
@@ -595,10 +580,7 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
     // SAFETY: `with` dereferences `c` only if it is a live instance of `M`;
     // `state` is only looked up; `size` is NULL or writable (the precondition; `write` checks).
     unsafe {
-        with::<M>(c, Call::FmuState, "fmi3SerializedFMUStateSize", |inst| {
-            let bytes = inst.serialize_fmu_state(state as usize)?;
-            write(size, bytes.len(), "size")
-        })
+        with::<M>(c, Call::FmuState, "fmi3SerializedFMUStateSize", |inst| boundary::serialized_size(inst, state, size))
     }
 }
 
@@ -613,14 +595,7 @@ pub unsafe fn serialize_fmu_state<M: Model>(
     // SAFETY: `with` dereferences `c` only if it is a live instance of `M`;
     // `buffer` holds `size` writable bytes and at most `size` are written (the precondition; `slice_mut` checks).
     unsafe {
-        with::<M>(c, Call::FmuState, "fmi3SerializeFMUState", |inst| {
-            let bytes = inst.serialize_fmu_state(state as usize)?;
-            if size < bytes.len() {
-                return Err(format!("buffer of {size} bytes is smaller than the state ({})", bytes.len()));
-            }
-            slice_mut(buffer, bytes.len(), "serializedState")?.copy_from_slice(&bytes);
-            Ok(())
-        })
+        with::<M>(c, Call::FmuState, "fmi3SerializeFMUState", |inst| boundary::serialize(inst, state, buffer, size))
     }
 }
 
@@ -638,11 +613,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     // NULL and alignment).
     unsafe {
         with::<M>(c, Call::FmuState, "fmi3DeserializeFMUState", |inst| {
-            let data = slice(bytes, size, "serializedState")?;
-            // Checked before the work, so that a bad pointer changes nothing.
-            check_array(state.cast_const(), 1, "FMUState")?;
-            let address = inst.deserialize_fmu_state(data)?;
-            write(state, address as fmi3FMUState, "FMUState")
+            boundary::deserialize(inst, bytes, size, state, "FMUState")
         })
     }
 }
