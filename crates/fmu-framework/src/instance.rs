@@ -63,6 +63,9 @@ pub type Snapshot<M> = Core<M>;
 
 pub struct Instance<M: Model> {
     pub logger: Logger,
+    /// The description's fingerprint the instance was made with: FMI 2.0's GUID or FMI 3.0's
+    /// instantiationToken. FMU states carry it, so a state of one edition (or build) is refused
+    /// by the other.
     pub guid: &'static str,
     core: Core<M>,
     /// FMU states created by this instance; a pointer the importer passes back is looked up
@@ -229,8 +232,9 @@ impl<M: Model> Instance<M> {
         Some((row, T::field(row)?))
     }
 
-    fn row<T: Scalar>(&self, vr: u32) -> CallResult<(&'static Variable<M>, &'static Field<M, T>)> {
-        self.lookup(vr).ok_or_else(|| format!("unknown value reference {vr} (no {} variable has it)", T::TYPE))
+    /// The row of `vr`, or the refusal naming the type as the caller's version calls it.
+    fn row<T: Scalar>(&self, vr: u32, type_name: &str) -> CallResult<(&'static Variable<M>, &'static Field<M, T>)> {
+        self.lookup(vr).ok_or_else(|| format!("unknown value reference {vr} (no {type_name} variable has it)"))
     }
 
     /// Brings outputs up to date before they are read. Inputs and parameters each inside their
@@ -285,22 +289,24 @@ impl<M: Model> Instance<M> {
     // anything, so a rejected call changes nothing; lookups are O(1) and allocate nothing.
 
     pub fn get<T: Scalar>(&mut self, vrs: &[u32], out: &mut [T]) -> CallResult {
-        self.get_as::<T, T>(vrs, out, |x| x, None)
+        self.get_as::<T, T>(vrs, out, T::TYPE, |x| x, None)
     }
 
-    /// [`Instance::get`] into another C type (FMI 3.0 reads enumerations as Int64), and with
-    /// the independent variable: a value reference `time_vr` reads the instance's time.
+    /// [`Instance::get`] into another C type (FMI 3.0 reads enumerations as Int64, named
+    /// `type_name` in messages), and with the independent variable: a value reference
+    /// `time_vr` reads the instance's time.
     pub fn get_as<T: Scalar, U>(
         &mut self,
         vrs: &[u32],
         out: &mut [U],
+        type_name: &str,
         convert: fn(T) -> U,
         time_vr: Option<Independent<U>>,
     ) -> CallResult {
         let is_time = |vr: u32| time_vr.is_some_and(|(t, _)| t() == vr);
         for &vr in vrs {
             if self.lookup::<T>(vr).is_none() && !is_time(vr) {
-                self.row::<T>(vr)?;
+                self.row::<T>(vr, type_name)?;
             }
         }
         if !vrs.is_empty() {
@@ -336,7 +342,7 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn set<T: Scalar>(&mut self, vrs: &[u32], values: &[T]) -> CallResult {
-        self.set_as::<T, T>(vrs, values, Some)
+        self.set_as::<T, T>(vrs, values, T::TYPE, Some)
     }
 
     /// [`Instance::set`] from another C type; `convert` answers None for a value the variable's
@@ -345,10 +351,11 @@ impl<M: Model> Instance<M> {
         &mut self,
         vrs: &[u32],
         values: &[U],
+        type_name: &str,
         convert: fn(U) -> Option<T>,
     ) -> CallResult {
         for (&vr, &u) in vrs.iter().zip(values) {
-            let (row, _) = self.row::<T>(vr)?;
+            let (row, _) = self.row::<T>(vr, type_name)?;
             self.check_settable(row)?;
             let Some(x) = convert(u) else {
                 return Err(format!("{} = {u} is out of the range of its type", row.name));

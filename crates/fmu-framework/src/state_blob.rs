@@ -6,7 +6,7 @@
 //! |---|---|
 //! | 8 | magic `FMU2STAT` |
 //! | 2 | format version (2) |
-//! | 2 | length n of the GUID, then n bytes of GUID (UTF-8) |
+//! | 2 | length n of the GUID (FMI 3.0: the instantiationToken), then n bytes of it (UTF-8) |
 //! | 1+1+1+1 | phase code, outputs stale, parameters changed, tolerance given |
 //! | 8+8+8 | time, start time, tolerance (0 if none) |
 //! | 1 | interface: 0 Co-Simulation, 1 Model Exchange (since version 2) |

@@ -181,9 +181,9 @@ fn bad_values_and_value_references_change_nothing() {
         ("fmi3SetFloat64", "fixed parameter", 3),
         ("fmi3SetFloat64", "independent variable", 4),
         ("fmi3GetFloat64", "nValues = 2 but nValueReferences = 1", 5),
-        ("fmi3GetInt64", "unknown value reference", 6),
+        ("fmi3GetInt64", "no Int64 (Enumeration) variable has it", 6),
         ("fmi3SetInt64", "unknown value reference", 7),
-        ("fmi3GetFloat64", "unknown value reference 4000000", 8),
+        ("fmi3GetFloat64", "unknown value reference 4000000 (no Float64 variable has it)", 8),
     ] {
         let i = running(&fmu);
         refused(&i, function, what, || unsafe {

@@ -61,6 +61,15 @@ fn boolean(b: bool) -> fmi3Boolean {
     }
 }
 
+/// FMI 3.0's name of the variables a getter of value type `T` serves.
+fn type_name<T: Scalar>() -> &'static str {
+    if T::REAL {
+        "Float64"
+    } else {
+        "Int64 (Enumeration)"
+    }
+}
+
 /// Every variable is a scalar, so a getter or setter has one value per value reference.
 fn check_n_values(n_value_references: usize, n_values: usize) -> CallResult {
     if n_values == n_value_references {
@@ -319,7 +328,8 @@ pub unsafe fn get<M: Model, T: Scalar, U>(
         with::<M>(c, Call::Get, name, |inst| {
             check_n_values(n, n_values)?;
             let time = time.map(|t| (time_vr::<M> as fn() -> u32, t));
-            inst.get_as(slice(vr, n, "valueReferences")?, slice_mut(value, n, "values")?, convert, time)
+            let (vrs, values) = (slice(vr, n, "valueReferences")?, slice_mut(value, n, "values")?);
+            inst.get_as(vrs, values, type_name::<T>(), convert, time)
         })
     }
 }
@@ -348,7 +358,7 @@ pub unsafe fn set<M: Model, T: Scalar, U: Copy + std::fmt::Display>(
             let values = slice(value, n, "values")?;
             // `time` is no row of the table, so the setter refuses it before changing anything;
             // the message then says why.
-            inst.set_as(vrs, values, convert).map_err(|e| {
+            inst.set_as(vrs, values, type_name::<T>(), convert).map_err(|e| {
                 let time = time_vr::<M>();
                 if e.starts_with(&format!("unknown value reference {time} ")) {
                     format!("value reference {time} is time, the independent variable: it cannot be set")
