@@ -1,6 +1,6 @@
 //! The checked C boundary, common to every FMI version. Every exported FMI function of an
 //! FMU is a one-line call (made by [`export_fmu!`](crate::export_fmu)) into its version's C
-//! layer (`fmi2::abi`), which converts the arguments and calls [`with_status`] here, which:
+//! layer (`fmi2::abi`, `fmi3::abi`), which converts the arguments and calls [`with_status`] here, which:
 //! 1. looks the instance pointer up among the live instances of this binary before reading
 //!    anything through it (so NULL, another FMU's instance, an instance of the other FMI
 //!    version, an FMU state, a freed instance or any other pointer is refused, and logged

@@ -17,7 +17,7 @@ use crate::variables::{Access, Causality, Field, Scalar, Variability, Variable};
 /// reference the table does not have), and how the time is written in the getter's C type.
 pub type Independent<U> = (fn() -> u32, fn(f64) -> U);
 
-/// An error of one FMI call: logged, answered with fmi2Error.
+/// An error of one FMI call: logged, answered with the version's Error status.
 pub type CallResult<T = ()> = Result<T, String>;
 
 /// Everything an FMU state holds: enough to continue bit-identically.
@@ -151,7 +151,7 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// Puts the instance in the error state (after any call answered with fmi2Error).
+    /// Puts the instance in the error state (after any call answered with Error).
     pub fn enter_error(&mut self) {
         self.core.phase = Phase::Error;
     }

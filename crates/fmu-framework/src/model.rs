@@ -67,7 +67,7 @@ impl Experiment {
     }
 }
 
-/// An error of a model computation, reported to the importer as fmi2Error.
+/// An error of a model computation, reported to the importer as an Error status.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ModelError(pub String);
 
