@@ -10,10 +10,14 @@ use crate::logging::{Category, Logger, Num};
 use crate::model::{Experiment, Model, ModelError};
 use crate::ode::{Ode, Seed};
 use crate::state_blob;
-use crate::state_machine::{Call, Interface, Phase};
+use crate::state_machine::{Interface, Phase, Rules};
 use crate::variables::{Access, Causality, Field, Scalar, Variability, Variable};
 
-/// An error of one FMI call: logged, answered with fmi2Error.
+/// The independent variable of an FMI 3.0 getter: its value reference (asked only for a value
+/// reference the table does not have), and how the time is written in the getter's C type.
+pub type Independent<U> = (fn() -> u32, fn(f64) -> U);
+
+/// An error of one FMI call: logged, answered with the version's Error status.
 pub type CallResult<T = ()> = Result<T, String>;
 
 /// Everything an FMU state holds: enough to continue bit-identically.
@@ -59,6 +63,9 @@ pub type Snapshot<M> = Core<M>;
 
 pub struct Instance<M: Model> {
     pub logger: Logger,
+    /// The description's fingerprint the instance was made with: FMI 2.0's GUID or FMI 3.0's
+    /// instantiationToken. FMU states carry it, so a state of one edition (or build) is refused
+    /// by the other.
     pub guid: &'static str,
     core: Core<M>,
     /// FMU states created by this instance; a pointer the importer passes back is looked up
@@ -132,8 +139,8 @@ impl<M: Model> Instance<M> {
         self.core.interface
     }
 
-    /// Checks that `call` is legal now.
-    pub fn check_phase(&self, call: Call) -> CallResult {
+    /// Checks that `call` is legal now, by its version's table.
+    pub fn check_phase(&self, call: impl Rules) -> CallResult {
         let interface = self.core.interface;
         if call.allows(interface, self.core.phase) {
             Ok(())
@@ -144,7 +151,7 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// Puts the instance in the error state (after any call answered with fmi2Error).
+    /// Puts the instance in the error state (after any call answered with Error).
     pub fn enter_error(&mut self) {
         self.core.phase = Phase::Error;
     }
@@ -225,8 +232,9 @@ impl<M: Model> Instance<M> {
         Some((row, T::field(row)?))
     }
 
-    fn row<T: Scalar>(&self, vr: u32) -> CallResult<(&'static Variable<M>, &'static Field<M, T>)> {
-        self.lookup(vr).ok_or_else(|| format!("unknown value reference {vr} (no {} variable has it)", T::TYPE))
+    /// The row of `vr`, or the refusal naming the type as the caller's version calls it.
+    fn row<T: Scalar>(&self, vr: u32, type_name: &str) -> CallResult<(&'static Variable<M>, &'static Field<M, T>)> {
+        self.lookup(vr).ok_or_else(|| format!("unknown value reference {vr} (no {type_name} variable has it)"))
     }
 
     /// Brings outputs up to date before they are read. Inputs and parameters each inside their
@@ -281,15 +289,34 @@ impl<M: Model> Instance<M> {
     // anything, so a rejected call changes nothing; lookups are O(1) and allocate nothing.
 
     pub fn get<T: Scalar>(&mut self, vrs: &[u32], out: &mut [T]) -> CallResult {
+        self.get_as::<T, T>(vrs, out, T::TYPE, |x| x, None)
+    }
+
+    /// [`Instance::get`] into another C type (FMI 3.0 reads enumerations as Int64, named
+    /// `type_name` in messages), and with the independent variable: a value reference
+    /// `time_vr` reads the instance's time.
+    pub fn get_as<T: Scalar, U>(
+        &mut self,
+        vrs: &[u32],
+        out: &mut [U],
+        type_name: &str,
+        convert: fn(T) -> U,
+        time_vr: Option<Independent<U>>,
+    ) -> CallResult {
+        let is_time = |vr: u32| time_vr.is_some_and(|(t, _)| t() == vr);
         for &vr in vrs {
-            self.row::<T>(vr)?;
+            if self.lookup::<T>(vr).is_none() && !is_time(vr) {
+                self.row::<T>(vr, type_name)?;
+            }
         }
         if !vrs.is_empty() {
             self.refresh()?;
         }
         for (&vr, slot) in vrs.iter().zip(out.iter_mut()) {
-            if let Some((_, field)) = self.lookup::<T>(vr) {
-                *slot = (field.get)(&self.core.model);
+            match (self.lookup::<T>(vr), time_vr) {
+                (Some((_, field)), _) => *slot = convert((field.get)(&self.core.model)),
+                (None, Some((_, time))) => *slot = time(self.core.time),
+                (None, _) => {}
             }
         }
         Ok(())
@@ -315,15 +342,30 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn set<T: Scalar>(&mut self, vrs: &[u32], values: &[T]) -> CallResult {
-        for (&vr, &x) in vrs.iter().zip(values) {
-            let (row, _) = self.row::<T>(vr)?;
+        self.set_as::<T, T>(vrs, values, T::TYPE, Some)
+    }
+
+    /// [`Instance::set`] from another C type; `convert` answers None for a value the variable's
+    /// type cannot hold (an Int64 beyond the range of an enumeration's values, say).
+    pub fn set_as<T: Scalar, U: Copy + std::fmt::Display>(
+        &mut self,
+        vrs: &[u32],
+        values: &[U],
+        type_name: &str,
+        convert: fn(U) -> Option<T>,
+    ) -> CallResult {
+        for (&vr, &u) in vrs.iter().zip(values) {
+            let (row, _) = self.row::<T>(vr, type_name)?;
             self.check_settable(row)?;
+            let Some(x) = convert(u) else {
+                return Err(format!("{} = {u} is out of the range of its type", row.name));
+            };
             if let Some(why) = T::refusal(row, x) {
                 return Err(why);
             }
         }
-        for (&vr, &x) in vrs.iter().zip(values) {
-            if let Some((row, field)) = self.lookup::<T>(vr) {
+        for (&vr, &u) in vrs.iter().zip(values) {
+            if let (Some((row, field)), Some(x)) = (self.lookup::<T>(vr), convert(u)) {
                 (field.set)(&mut self.core.model, x);
                 self.note_change(row);
             }

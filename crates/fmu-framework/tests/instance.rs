@@ -4,14 +4,13 @@
 //! calls and checks the reasons they give, which is faster and more precise than going through
 //! the `.so` (tests/abi does that, for the real FMUs).
 
-use std::ffi::CString;
-
 use fmu_framework::decl::{depends, derivative, enumeration, input, output, parameter};
+use fmu_framework::fmi2::state_machine::Call;
 use fmu_framework::instance::Instance;
 use fmu_framework::logging::Logger;
 use fmu_framework::ode::{self, Seed, Solver};
 use fmu_framework::quantities::{ANGLE, ANGULAR_VELOCITY, TIME, TORQUE};
-use fmu_framework::state_machine::{Call, Interface, Phase};
+use fmu_framework::state_machine::{Interface, Phase, Rules};
 use fmu_framework::Dependency::Constant;
 use fmu_framework::Variability::{Fixed, Tunable};
 use fmu_framework::{field, fmi_enum, Capabilities, Experiment, Model, ModelError, Ode, Range, Variable};
@@ -143,7 +142,7 @@ const GUID: &str = "{11111111-2222-3333-4444-555555555555}";
 const H: f64 = 0.01;
 
 fn new(interface: Interface) -> Instance<Lag> {
-    let logger = Logger::new(None, std::ptr::null_mut(), CString::new("lag").unwrap(), false);
+    let logger = Logger::new(None, false);
     Instance::new(logger, GUID, interface)
 }
 
@@ -390,7 +389,7 @@ fn a_blob_that_is_not_a_state_of_this_model_and_interface_is_refused() {
     ] {
         assert_refused(inst.deserialize_fmu_state(&bytes), &[words]);
     }
-    let logger = Logger::new(None, std::ptr::null_mut(), CString::new("other").unwrap(), false);
+    let logger = Logger::new(None, false);
     let mut other_guid =
         Instance::<Lag>::new(logger, "{00000000-0000-0000-0000-000000000000}", Interface::CoSimulation);
     assert_refused(other_guid.deserialize_fmu_state(&good), &["GUID"]);

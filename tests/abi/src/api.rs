@@ -1,12 +1,12 @@
 //! The FMI 2.0 C API as a table of function pointers, typed with the framework's own C types
-//! (`fmu_framework::ffi`); `headers.rs` proves every field type equal to the standard header's.
+//! (`fmu_framework::fmi2::ffi`); `headers.rs` proves every field type equal to the standard header's.
 
 use std::ffi::c_char;
 
-use fmu_framework::ffi::*;
+use fmu_framework::fmi2::ffi::*;
 use libloading::Library;
 
-/// Declares [`Api`]: one field per exported function, typed with `fmu_framework::ffi` types,
+/// Declares [`Api`]: one field per exported function, typed with `fmu_framework::fmi2::ffi` types,
 /// and `Api::NAMES`. `headers.rs` proves every field type equal to the header's typedef.
 macro_rules! api {
     ($api:ident { $($name:ident: fn($($arg:ty),* $(,)?) $(-> $ret:ty)?;)* }) => {

@@ -3,7 +3,7 @@
 
 use std::ffi::c_void;
 
-use fmu_framework::ffi::*;
+use fmu_framework::fmi2::ffi::*;
 
 use crate::api::Api;
 

@@ -9,7 +9,7 @@ use std::cell::RefCell;
 use std::ptr::null_mut;
 use std::rc::Rc;
 
-use fmu_framework::ffi::*;
+use fmu_framework::fmi2::ffi::*;
 
 use crate::api::{Api, MeApi};
 use crate::description::ScalarVariable;

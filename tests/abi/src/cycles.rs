@@ -1,7 +1,7 @@
 //! One full life of an instance with everything that allocates, for the leak checks (valgrind
 //! runs `leak_cycles`; `leaks.rs` counts the memory callbacks).
 
-use fmu_framework::ffi::*;
+use fmu_framework::fmi2::ffi::*;
 
 use crate::fmu::Fmu;
 use crate::instance::Instance;

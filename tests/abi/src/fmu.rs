@@ -4,7 +4,7 @@ use std::ffi::{c_char, CStr, CString};
 use std::path::PathBuf;
 use std::sync::{Arc, Mutex, OnceLock};
 
-use fmu_framework::ffi::*;
+use fmu_framework::fmi2::ffi::*;
 use libloading::Library;
 
 use crate::api::{Api, MeApi};

@@ -4,7 +4,7 @@
 use std::ffi::CStr;
 use std::sync::Arc;
 
-use fmu_framework::ffi::*;
+use fmu_framework::fmi2::ffi::*;
 
 use crate::api::Api;
 use crate::fmu::Fmu;

@@ -13,6 +13,7 @@ pub mod calls;
 pub mod cells;
 pub mod cycles;
 pub mod description;
+pub mod fmi3;
 pub mod fmu;
 pub mod instance;
 pub mod locate;

@@ -6,7 +6,7 @@ use std::ffi::{c_char, c_void, CStr};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
 
-use fmu_framework::ffi::*;
+use fmu_framework::fmi2::ffi::*;
 
 static ALLOCATE_CALLS: AtomicUsize = AtomicUsize::new(0);
 static FREE_CALLS: AtomicUsize = AtomicUsize::new(0);

@@ -1,7 +1,7 @@
 //! The Model Exchange side of an [`Instance`]: time, continuous states, derivatives, event
 //! mode, and a fixed-step RK4 over the C ABI.
 
-use fmu_framework::ffi::*;
+use fmu_framework::fmi2::ffi::*;
 
 use crate::api::MeApi;
 use crate::instance::Instance;

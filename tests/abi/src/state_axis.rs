@@ -5,7 +5,7 @@
 use std::ffi::CStr;
 use std::ptr::{null, null_mut};
 
-use fmu_framework::ffi::*;
+use fmu_framework::fmi2::ffi::*;
 
 use crate::api::{Api, MeApi};
 use crate::cells::{call, case, Call, Case, Cell, Expect, Interface, VOID};

@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use abi_tests::prelude::*;
-use fmu_framework::ffi::*;
+use fmu_framework::fmi2::ffi::*;
 
 /// Steps before the state is saved, and after.
 const BEFORE: usize = 40;

@@ -2,7 +2,7 @@
 //! this instance (or a blob of this model) — never a crash.
 
 use abi_tests::prelude::*;
-use fmu_framework::ffi::*;
+use fmu_framework::fmi2::ffi::*;
 use fmu_framework::state_blob::crc32;
 
 fn plant() -> &'static Fmu {

@@ -47,7 +47,7 @@ use std::time::{Duration, Instant};
 
 use abi_tests::prelude::*;
 use abi_tests::rng::Rng;
-use fmu_framework::ffi::*;
+use fmu_framework::fmi2::ffi::*;
 use fmu_framework::state_blob::crc32;
 use Phase::*;
 

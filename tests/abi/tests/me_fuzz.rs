@@ -18,7 +18,7 @@ use std::ptr::null_mut;
 
 use abi_tests::prelude::*;
 use abi_tests::rng::Rng;
-use fmu_framework::ffi::*;
+use fmu_framework::fmi2::ffi::*;
 use Phase::*;
 
 /// The driver's distribution of values.

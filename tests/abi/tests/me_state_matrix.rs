@@ -27,7 +27,7 @@ use abi_tests::cells::{self, call, case, Call, Case, Cell, Expect, Interface};
 use abi_tests::state_axis;
 
 use abi_tests::prelude::*;
-use fmu_framework::ffi::*;
+use fmu_framework::fmi2::ffi::*;
 use Phase::*;
 
 // ---- the argument axis -------------------------------------------------------------------

@@ -15,7 +15,7 @@
 use std::sync::Arc;
 
 use abi_tests::prelude::*;
-use fmu_framework::ffi::*;
+use fmu_framework::fmi2::ffi::*;
 use fmu_framework::state_blob::crc32;
 
 /// An instance stepped once, so that it has outputs, a state and a time.

@@ -28,7 +28,7 @@ use std::ptr::{null, null_mut};
 use abi_tests::cells::{self, call, case, Call, Case, Cell, Expect, Interface};
 use abi_tests::prelude::*;
 use abi_tests::state_axis;
-use fmu_framework::ffi::*;
+use fmu_framework::fmi2::ffi::*;
 use Phase::*;
 
 const CS: Interface = Interface::CoSimulation;

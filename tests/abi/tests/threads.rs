@@ -6,7 +6,7 @@
 use std::sync::Barrier;
 
 use abi_tests::prelude::*;
-use fmu_framework::ffi::*;
+use fmu_framework::fmi2::ffi::*;
 
 type Rows = Vec<(f64, Vec<f64>)>;
 
