@@ -139,6 +139,63 @@ def _table(header: list[str], rows: list[list]) -> list[str]:
     return [markdown_table(header, cells, escape=False)]
 
 
+# A column of a table: its header and its cell, a key of the result row (a missing key gives "—") or a
+# function of the row. The tables below are lists of these, so that a header sits next to its value.
+PHI = ("φ (rad/s)", "phi")
+PHI_SHORT = ("φ", "phi")
+K2 = ("K2", "K2")
+STIFFNESS = ("stiffness (N·m/rad)", "stiffness")
+OUTCOME = ("outcome", _outcome)
+CHATTERING = ("chattering rms (N·m)", "chattering_rms")
+PEAK = ("peak (Hz)", "hf_peak_hz")
+E_MAX = ("e max (rad)", "e_max")
+LINEAR_MAX_RE = ("linear max Re λ (1/s)", "linear_max_re")
+LINEAR_RATE = ("linear rate (1/s)", "linear_sampled_rate")
+# what a run that stayed bounded measured (sections 1 and 4), and the shorter list of the Theorem-1 runs
+RUN_MEASURES = (
+    CHATTERING,
+    (f"> {F_CUT:g} Hz rms (N·m)", "hf_fft_rms"),
+    PEAK,
+    ("s rms (rad/s)", "s_rms"),
+    ("e rms (rad)", "e_rms"),
+    E_MAX,
+    ("max τ (N·m)", "tau_max"),
+)
+THEOREM_RUN_MEASURES = tuple(c for c in RUN_MEASURES if c[1] not in ("hf_fft_rms", "hf_peak_hz"))
+# the linearised loop of a gain set (section 3 and 4), after its gains and conditions
+GAIN_SET = ("gain set", "name")
+LOOP_RATES = (
+    ("max Re λ (1/s)", "max_re_continuous"),
+    ("rate at h (1/s)", "sampled_rate"),
+    ("slowest mode (1/s)", "slowest_real"),
+    ("K2_min", "K2_min"),
+)
+K2_0_RATES = (("K2 = 0: max Re λ", "K2_0_max_re"), ("K2 = 0: rate at h", "K2_0_sampled_rate"))
+SMALLEST_K2 = ("smallest stable K2", "K2_min")
+
+
+def _columns(columns, rows) -> list[str]:
+    """A table of one result row a line."""
+    return _table(
+        [header for header, _ in columns],
+        [[key(r) if callable(key) else r.get(key) for _, key in columns] for r in rows],
+    )
+
+
+def _runs(lead, measures, rows) -> list[str]:
+    """A table of runs: the lead columns, the measures, the linear rate; a diverged run has its outcome
+    where the measures would be."""
+
+    def cells(r):
+        if r["diverged"]:
+            measured = [_outcome(r)] + [""] * (len(measures) - 1)
+        else:
+            measured = [r[key] for _, key in measures]
+        return [r[key] for _, key in lead] + measured + [r["linear_sampled_rate"]]
+
+    return _table([header for header, _ in (*lead, *measures, LINEAR_RATE)], [cells(r) for r in rows])
+
+
 def _peak(arm: dict, stiffness: float):
     """Main chattering line of joint 1 in the sgn run with the default K2 at `stiffness`."""
     return _get(arm["fast_mode_damping"]["rows"], "hf_peak_hz", 0, stiffness=stiffness, phi=0.0, K2=ARM_GAINS["K2"])
@@ -198,42 +255,7 @@ def _sgn_versus_layer(arm: dict, f: dict) -> list[str]:
     out: list[str] = []
     out.extend(["### 1. sgn versus boundary layer", ""])
     rows = arm["sgn_vs_layer"]["rows"]
-    body = []
-    for r in rows:
-        if r["diverged"]:
-            body.append([r["feedforward"], r["phi"], _outcome(r), "", "", "", "", "", "", r["linear_sampled_rate"]])
-        else:
-            body.append(
-                [
-                    r["feedforward"],
-                    r["phi"],
-                    r["chattering_rms"],
-                    r["hf_fft_rms"],
-                    r["hf_peak_hz"],
-                    r["s_rms"],
-                    r["e_rms"],
-                    r["e_max"],
-                    r["tau_max"],
-                    r["linear_sampled_rate"],
-                ]
-            )
-    out.extend(
-        _table(
-            [
-                "feedforward",
-                "φ (rad/s)",
-                "chattering rms (N·m)",
-                f"> {F_CUT:g} Hz rms (N·m)",
-                "peak (Hz)",
-                "s rms (rad/s)",
-                "e rms (rad)",
-                "e max (rad)",
-                "max τ (N·m)",
-                "linear rate (1/s)",
-            ],
-            body,
-        )
-    )
+    out.extend(_runs([("feedforward", "feedforward"), PHI], RUN_MEASURES, rows))
     sg, bl = f["arm_chattering_sgn"], f["arm_chattering_layer"]
     thin = [r for r in rows if 0 < r["phi"] < ARM_LAYER and not r["diverged"]]
     out.extend(
@@ -262,24 +284,6 @@ def _sgn_versus_layer(arm: dict, f: dict) -> list[str]:
         ]
     )
     tb = arm["theorem_sized_gamma0"]
-    body = []
-    for r in tb["rows"]:
-        if r["diverged"]:
-            body.append([r["gamma0"], r["phi"], r["K2"], _outcome(r), "", "", "", "", r["linear_sampled_rate"]])
-        else:
-            body.append(
-                [
-                    r["gamma0"],
-                    r["phi"],
-                    r["K2"],
-                    r["chattering_rms"],
-                    r["s_rms"],
-                    r["e_rms"],
-                    r["e_max"],
-                    r["tau_max"],
-                    r["linear_sampled_rate"],
-                ]
-            )
     out.extend(
         [
             f"A switching gain of Theorem 1's size: γ0 = {tb['rows'][0]['gamma0']} N·m, above the lower bound "
@@ -288,22 +292,7 @@ def _sgn_versus_layer(arm: dict, f: dict) -> list[str]:
             "",
         ]
     )
-    out.extend(
-        _table(
-            [
-                "γ0 (N·m)",
-                "φ (rad/s)",
-                "K2",
-                "chattering rms (N·m)",
-                "s rms (rad/s)",
-                "e rms (rad)",
-                "e max (rad)",
-                "max τ (N·m)",
-                "linear rate (1/s)",
-            ],
-            body,
-        )
-    )
+    out.extend(_runs([("γ0 (N·m)", "gamma0"), PHI, K2], THEOREM_RUN_MEASURES, tb["rows"]))
     r10, r40 = _row(tb["rows"], phi=0.0, K2=10.0), _row(tb["rows"], phi=0.0, K2=40.0)
     if r10 and r40 and not (r10["diverged"] or r40["diverged"]):
         out.extend(
@@ -325,37 +314,21 @@ def _fast_mode_damping(arm: dict, f: dict) -> list[str]:
     """Section 2: the arm without and with fast-mode damping K2, over the stiffness."""
     out: list[str] = []
     out.extend(["### 2. Is the fast-mode damping optional?", ""])
-    body = []
-    for r in arm["fast_mode_damping"]["rows"]:
-        body.append(
-            [
-                r["stiffness"],
-                r["phi"],
-                r["K2"],
-                _outcome(r),
-                r.get("chattering_rms"),
-                r.get("hf_peak_hz"),
-                r.get("e_max"),
-                r.get("deflection_max"),
-                r["linear_max_re"],
-                r["linear_sampled_rate"],
-            ]
-        )
     out.extend(
-        _table(
+        _columns(
             [
-                "stiffness (N·m/rad)",
-                "φ",
-                "K2",
-                "outcome",
-                "chattering rms (N·m)",
-                "peak (Hz)",
-                "e max (rad)",
-                "max |θ − q| (rad)",
-                "linear max Re λ (1/s)",
-                "linear rate (1/s)",
+                STIFFNESS,
+                PHI_SHORT,
+                K2,
+                OUTCOME,
+                CHATTERING,
+                PEAK,
+                E_MAX,
+                ("max |θ − q| (rad)", "deflection_max"),
+                LINEAR_MAX_RE,
+                LINEAR_RATE,
             ],
-            body,
+            arm["fast_mode_damping"]["rows"],
         )
     )
     out.extend(
@@ -367,29 +340,8 @@ def _fast_mode_damping(arm: dict, f: dict) -> list[str]:
         ]
     )
     sw = arm["stiffness_sweep"]
-    out.extend(
-        _table(
-            [
-                "stiffness (N·m/rad)",
-                "K2 = 0: max Re λ",
-                "K2 = 0: rate at h",
-                "K2 = 10: max Re λ",
-                "K2 = 10: rate at h",
-                "smallest stable K2",
-            ],
-            [
-                [
-                    s["stiffness"],
-                    s["K2_0_max_re"],
-                    s["K2_0_sampled_rate"],
-                    s["K2_10_max_re"],
-                    s["K2_10_sampled_rate"],
-                    s["K2_min"],
-                ]
-                for s in sw
-            ],
-        )
-    )
+    k2_10_rates = (("K2 = 10: max Re λ", "K2_10_max_re"), ("K2 = 10: rate at h", "K2_10_sampled_rate"))
+    out.extend(_columns([STIFFNESS, *K2_0_RATES, *k2_10_rates, SMALLEST_K2], sw))
     out.extend(
         [
             "",
@@ -398,15 +350,12 @@ def _fast_mode_damping(arm: dict, f: dict) -> list[str]:
             "",
         ]
     )
-    out.extend(
-        _table(
-            ["stiffness (N·m/rad)", "measured (1/s)", "predicted, sampled (1/s)", "predicted, continuous (1/s)"],
-            [
-                [r["stiffness"], r["measured_rate"], r["predicted_sampled_rate"], r["predicted_continuous_rate"]]
-                for r in arm["undamped_growth"]
-            ],
-        )
-    )
+    growth = [
+        ("measured (1/s)", "measured_rate"),
+        ("predicted, sampled (1/s)", "predicted_sampled_rate"),
+        ("predicted, continuous (1/s)", "predicted_continuous_rate"),
+    ]
+    out.extend(_columns([STIFFNESS, *growth], arm["undamped_growth"]))
     re0 = [s["K2_0_max_re"] for s in sw]
     k2min = [s["K2_min"] for s in sw]
     unstable_bounded = [
@@ -453,39 +402,9 @@ def _theorem1(arm: dict) -> list[str]:
             "",
         ]
     )
-    out.extend(
-        _table(
-            [
-                "gain set",
-                "kp",
-                "kv",
-                "α = kp/kv (1/s)",
-                "K2",
-                "kv > kp > 0",
-                "kv > m2/2",
-                "max Re λ (1/s)",
-                "rate at h (1/s)",
-                "slowest mode (1/s)",
-                "K2_min",
-            ],
-            [
-                [
-                    r["name"],
-                    r["kp"],
-                    r["kv"],
-                    r["alpha"],
-                    r["K2"],
-                    r["kv_gt_kp"],
-                    r["kv_gt_m2_half"],
-                    r["max_re_continuous"],
-                    r["sampled_rate"],
-                    r["slowest_real"],
-                    r["K2_min"],
-                ]
-                for r in th["rows"]
-            ],
-        )
-    )
+    conditions = [("kv > kp > 0", "kv_gt_kp"), ("kv > m2/2", "kv_gt_m2_half")]
+    gains = [("kp", "kp"), ("kv", "kv"), ("α = kp/kv (1/s)", "alpha"), K2]
+    out.extend(_columns([GAIN_SET, *gains, *conditions, *LOOP_RATES], th["rows"]))
     out.extend(["", "Eigenvalues of the continuous linearised loop (one of each conjugate pair):", ""])
     for r in th["rows"]:
         out.extend(
@@ -540,66 +459,12 @@ def _single_link(link: dict, f: dict) -> list[str]:
             "",
         ]
     )
-    body = []
-    for r in link["sgn_vs_layer"]["rows"]:
-        if r["diverged"]:
-            body.append([r["phi"], _outcome(r), "", "", "", "", "", "", r["linear_sampled_rate"]])
-        else:
-            body.append(
-                [
-                    r["phi"],
-                    r["chattering_rms"],
-                    r["hf_fft_rms"],
-                    r["hf_peak_hz"],
-                    r["s_rms"],
-                    r["e_rms"],
-                    r["e_max"],
-                    r["tau_max"],
-                    r["linear_sampled_rate"],
-                ]
-            )
-    out.extend(
-        _table(
-            [
-                "φ (rad/s)",
-                "chattering rms (N·m)",
-                f"> {F_CUT:g} Hz rms (N·m)",
-                "peak (Hz)",
-                "s rms (rad/s)",
-                "e rms (rad)",
-                "e max (rad)",
-                "max τ (N·m)",
-                "linear rate (1/s)",
-            ],
-            body,
-        )
-    )
+    out.extend(_runs([PHI], RUN_MEASURES, link["sgn_vs_layer"]["rows"]))
     out.extend([""])
     out.extend(
-        _table(
-            [
-                "stiffness (N·m/rad)",
-                "φ",
-                "K2",
-                "outcome",
-                "chattering rms (N·m)",
-                "e max (rad)",
-                "linear max Re λ (1/s)",
-                "linear rate (1/s)",
-            ],
-            [
-                [
-                    r["stiffness"],
-                    r["phi"],
-                    r["K2"],
-                    _outcome(r),
-                    r.get("chattering_rms"),
-                    r.get("e_max"),
-                    r["linear_max_re"],
-                    r["linear_sampled_rate"],
-                ]
-                for r in link["fast_mode_damping"]["rows"]
-            ],
+        _columns(
+            [STIFFNESS, PHI_SHORT, K2, OUTCOME, CHATTERING, E_MAX, LINEAR_MAX_RE, LINEAR_RATE],
+            link["fast_mode_damping"]["rows"],
         )
     )
     ug = link["undamped_growth"]
@@ -612,45 +477,11 @@ def _single_link(link: dict, f: dict) -> list[str]:
             "",
         ]
     )
-    out.extend(
-        _table(
-            ["stiffness (N·m/rad)", "K2 = 0: max Re λ", "K2 = 0: rate at h", "smallest stable K2"],
-            [[s["stiffness"], s["K2_0_max_re"], s["K2_0_sampled_rate"], s["K2_min"]] for s in link["stiffness_sweep"]],
-        )
-    )
+    out.extend(_columns([STIFFNESS, *K2_0_RATES, SMALLEST_K2], link["stiffness_sweep"]))
     out.extend([""])
     lt = link["theorem1"]
-    out.extend(
-        _table(
-            [
-                "gain set",
-                "kp_s",
-                "kv_s",
-                "α (1/s)",
-                "K2",
-                "kv > kp > 0",
-                "max Re λ (1/s)",
-                "rate at h (1/s)",
-                "slowest mode (1/s)",
-                "K2_min",
-            ],
-            [
-                [
-                    r["name"],
-                    r["kp"],
-                    r["kv"],
-                    r["alpha"],
-                    r["K2"],
-                    r["kv_gt_kp"],
-                    r["max_re_continuous"],
-                    r["sampled_rate"],
-                    r["slowest_real"],
-                    r["K2_min"],
-                ]
-                for r in lt["rows"]
-            ],
-        )
-    )
+    gains = [("kp_s", "kp"), ("kv_s", "kv"), ("α (1/s)", "alpha"), K2]
+    out.extend(_columns([GAIN_SET, *gains, ("kv > kp > 0", "kv_gt_kp"), *LOOP_RATES], lt["rows"]))
     lrows = link["sgn_vs_layer"]["rows"]
     out.extend(
         [
