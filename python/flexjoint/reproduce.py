@@ -183,62 +183,42 @@ def jobs(s: Settings) -> list[Job]:
             base = f"{kind}_{SHORT[ctl]}"
             paper = PAPER[kind][ctl]
             out.append(Job(f"{base}_paper", ctl, exp, "paper", gains=paper, long_factor=s.long_factor))
-            for start_label, start in (("paper", paper), ("generic", GENERIC[ctl])):
-                for aware in (False, True):
-                    gs = f"nm-{start_label}" + ("-stable" if aware else "")
-                    out.append(
-                        Job(
-                            f"{base}_{gs}",
-                            ctl,
-                            exp,
-                            gs,
-                            start=start,
-                            start_label=start_label,
-                            stability_aware=aware,
-                            tune_options=options,
-                            long_factor=s.long_factor,
-                        )
-                    )
-            if ctl == PPI and kind == "sine":
-                gs = "nm-paper-stable-kvff"
+            tunings = [
+                (f"nm-{label}" + ("-stable" if aware else ""), start, label, aware, None)
+                for label, start in (("paper", paper), ("generic", GENERIC[ctl]))
+                for aware in (False, True)
+            ]
+            if ctl == PPI and kind == "sine":  # the paper's P-PI also tunes its velocity feedforward here
+                tunings.append(("nm-paper-stable-kvff", paper, "paper", True, ("kpp", "kvp", "kvi", "kvff")))
+            for gs, start, label, aware, names in tunings:
                 out.append(
                     Job(
                         f"{base}_{gs}",
                         ctl,
                         exp,
                         gs,
-                        start=paper,
-                        start_label="paper",
-                        stability_aware=True,
-                        names=("kpp", "kvp", "kvi", "kvff"),
+                        start=start,
+                        start_label=label,
+                        stability_aware=aware,
+                        names=names,
                         tune_options=options,
                         long_factor=s.long_factor,
                     )
                 )
-            for c in s.sweep_C:
-                out.append(
-                    Job(
-                        f"sweepC_{base}_C{c:g}",
-                        ctl,
-                        s.experiment(kind, C=c),
-                        "paper",
-                        group="sweep-C",
-                        gains=paper,
-                        long_factor=s.long_factor,
+            # the paper's gains over the damping C and over the step h (no long run for the h sweep)
+            for name, values, long_factor in (("C", s.sweep_C, s.long_factor), ("h", s.sweep_h, None)):
+                for v in values:
+                    out.append(
+                        Job(
+                            f"sweep{name}_{base}_{name}{v:g}",
+                            ctl,
+                            s.experiment(kind, **{name: v}),
+                            "paper",
+                            group=f"sweep-{name}",
+                            gains=paper,
+                            long_factor=long_factor,
+                        )
                     )
-                )
-            for h in s.sweep_h:
-                out.append(
-                    Job(
-                        f"sweeph_{base}_h{h:g}",
-                        ctl,
-                        s.experiment(kind, h=h),
-                        "paper",
-                        group="sweep-h",
-                        gains=paper,
-                        long_factor=None,
-                    )
-                )
     # Table 3's gains near rest (a small step, a long horizon): what the regulation point does.
     for h in s.rest_h:
         rest = replace(s.experiment("step", h=h), amplitude=s.rest_amplitude, horizon=s.rest_horizon)
