@@ -28,7 +28,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .cosim import ARM2, PLANT, GaussSeidel
+from .cosim import ARM2, PLANT, CosimLoop, GaussSeidel
 from .fmu import FmuError, Slave
 from .native import resolve_engine
 from .paths import ARM2_CONTROLLER_FMU, ARM2_FMU
@@ -111,7 +111,7 @@ class Arm2Trajectory:
         return np.column_stack([self.q, self.dq, self.theta, self.dtheta])
 
 
-class Arm2Loop:
+class Arm2Loop(CosimLoop):
     """An arm and a controller instance, created once and reused for many runs.
 
     ``engine``: ``"native"``, ``"python"`` or ``"auto"`` (see native.py); None: ``$FLEXJOINT_ENGINE``,
@@ -138,18 +138,6 @@ class Arm2Loop:
         self._theta, self._dtheta = span("theta1", "theta2"), span("dtheta1", "dtheta2")
         self._tau = span("tau_m1", "tau_m2")
         self._velocities = span("dq1", "dq2", "dtheta1", "dtheta2")
-
-    @property
-    def engine(self) -> str:
-        return self.cosim.engine
-
-    @engine.setter
-    def engine(self, engine: str | None) -> None:
-        self.cosim.engine = engine
-
-    @property
-    def runs(self) -> int:
-        return self.cosim.runs
 
     # ---- set-up -----------------------------------------------------------------------------
 
@@ -230,12 +218,3 @@ class Arm2Loop:
         if np.max(np.abs(block[:, self._velocities])) > max_velocity:
             return f"velocity above {max_velocity:g} rad/s"
         return ""
-
-    def close(self) -> None:
-        self.cosim.close()
-
-    def __enter__(self) -> Arm2Loop:
-        return self
-
-    def __exit__(self, *exc) -> None:
-        self.close()

@@ -26,6 +26,7 @@ from __future__ import annotations
 import ctypes
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import Self
 
 import numpy as np
 
@@ -338,6 +339,34 @@ class GaussSeidel:
         if result.outcome == FMU_ERROR:
             self._failed(rows, result.fmu, FUNCTIONS[result.function], result.status, result.point, result.time)
         return result.point, result.outcome == STOPPED
+
+
+class CosimLoop:
+    """The part of master.ClosedLoop and arm2.Arm2Loop that only forwards to the GaussSeidel they
+    own (``self.cosim``): the engine (it can be changed between runs), the number of runs, closing."""
+
+    cosim: GaussSeidel
+
+    @property
+    def engine(self) -> str:
+        return self.cosim.engine
+
+    @engine.setter
+    def engine(self, engine: str | None) -> None:
+        self.cosim.engine = engine
+
+    @property
+    def runs(self) -> int:
+        return self.cosim.runs
+
+    def close(self) -> None:
+        self.cosim.close()
+
+    def __enter__(self) -> Self:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
 
 
 # The project's two loops (docs/model.md §3).

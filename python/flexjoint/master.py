@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .cosim import SINGLE_LINK, GaussSeidel
+from .cosim import SINGLE_LINK, CosimLoop, GaussSeidel
 from .fmu import Slave
 from .native import resolve_engine
 from .paths import CONTROLLER_FMU, PLANT_FMU
@@ -46,7 +46,7 @@ class Trajectory:
         }
 
 
-class ClosedLoop:
+class ClosedLoop(CosimLoop):
     """A plant and a controller instance, created once and reused for many runs.
 
     ``configure`` fixes what can only change before initialization (the controller's mode and
@@ -73,20 +73,8 @@ class ClosedLoop:
         self.cosim = GaussSeidel(self.plant, self.controller, SINGLE_LINK, engine=engine, reuse=reuse)
 
     @property
-    def engine(self) -> str:
-        return self.cosim.engine
-
-    @engine.setter
-    def engine(self, engine: str | None) -> None:
-        self.cosim.engine = engine
-
-    @property
     def reuse(self) -> str:
         return self.cosim.reuse
-
-    @property
-    def runs(self) -> int:
-        return self.cosim.runs
 
     @property
     def failed_at(self) -> float | None:
@@ -119,12 +107,3 @@ class ClosedLoop:
             omega_ref,
             *(rows[:, col[name]].copy() for name in ("theta_l", "omega_l", "theta_m", "omega_m", "tau_m")),
         )
-
-    def close(self) -> None:
-        self.cosim.close()
-
-    def __enter__(self) -> ClosedLoop:
-        return self
-
-    def __exit__(self, *exc) -> None:
-        self.close()
