@@ -23,6 +23,17 @@ def _decorate(ax, ylabel=None, xlabel=None, title=None, legend=False) -> None:
     ax.grid(alpha=0.3)
 
 
+def save_png(fig, out: Path, name: str, written: list[str]) -> None:
+    """Lays the figure out, writes it as out/name (110 dpi, as every PNG of the reports), closes it and
+    appends its name to ``written``."""
+    import matplotlib.pyplot as plt
+
+    fig.tight_layout()
+    fig.savefig(out / name, dpi=110)
+    plt.close(fig)
+    written.append(name)
+
+
 def write_figures(out: Path, results: list[dict], best_stable) -> list[str]:
     """Writes the figures; `best_stable(rows, experiment, controller)` picks the tuned set to show."""
     import matplotlib
@@ -71,10 +82,7 @@ def write_figures(out: Path, results: list[dict], best_stable) -> list[str]:
             title="Nonlinear damping function over time (cf. Fig. 5b)",
             legend=True,
         )
-        fig.tight_layout()
-        fig.savefig(out / "fig5_step.png", dpi=110)
-        plt.close(fig)
-        written.append("fig5_step.png")
+        save_png(fig, out, "fig5_step.png", written)
     # Fig. 6: sine response and error
     sine = sets("sine")
     if sine:
@@ -93,10 +101,7 @@ def write_figures(out: Path, results: list[dict], best_stable) -> list[str]:
             title="Tracking error (cf. Fig. 6b)",
             legend=True,
         )
-        fig.tight_layout()
-        fig.savefig(out / "fig6_sine.png", dpi=110)
-        plt.close(fig)
-        written.append("fig6_sine.png")
+        save_png(fig, out, "fig6_sine.png", written)
     # cost versus evaluation
     tuned = [r for r in main if r["tuning"]]
     if tuned:
@@ -120,10 +125,7 @@ def write_figures(out: Path, results: list[dict], best_stable) -> list[str]:
                 ax.set_ylabel("best SSE so far")
                 ax.grid(alpha=0.3, which="both")
                 ax.legend(fontsize=7)
-        fig.tight_layout()
-        fig.savefig(out / "cost_vs_evaluation.png", dpi=110)
-        plt.close(fig)
-        written.append("cost_vs_evaluation.png")
+        save_png(fig, out, "cost_vs_evaluation.png", written)
     # damping sweep of the paper's gains
     sweep = [r["row"] for r in results if r["row"]["group"] == "sweep-C"]
     if sweep:
@@ -153,8 +155,5 @@ def write_figures(out: Path, results: list[dict], best_stable) -> list[str]:
                 title=f"{kind}: paper's gains vs damping (filled = stable)",
                 legend=True,
             )
-        fig.tight_layout()
-        fig.savefig(out / "sweep_damping.png", dpi=110)
-        plt.close(fig)
-        written.append("sweep_damping.png")
+        save_png(fig, out, "sweep_damping.png", written)
     return written

@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..figures import save_png
 from ..formatting import fmt_compact, markdown_table
 from .models import Arm, Link
 from .signals import F_CUT, WINDOW
@@ -23,13 +24,7 @@ def write_plots(out_dir: Path, figures: dict) -> list[str]:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    names = []
-
-    def save(fig, name):
-        fig.tight_layout()
-        fig.savefig(out_dir / name, dpi=110)
-        plt.close(fig)
-        names.append(name)
+    names: list[str] = []
 
     keep = figures["arm_sgn_vs_layer"]
     fig, ax = plt.subplots(3, 2, figsize=(11, 8), sharex="col")
@@ -51,7 +46,7 @@ def write_plots(out_dir: Path, figures: dict) -> list[str]:
         ax[2, col].set_yscale("log")
         ax[2, col].set_xlabel("t (s)")
         ax[0, col].legend(loc="upper right", fontsize=8)
-    save(fig, "arm_sgn_vs_layer.png")
+    save_png(fig, out_dir, "arm_sgn_vs_layer.png", names)
 
     fig, ax = plt.subplots(1, 2, figsize=(11, 3.5))
     for (ff, phi), tr in keep.items():
@@ -61,7 +56,7 @@ def write_plots(out_dir: Path, figures: dict) -> list[str]:
         ax[0 if phi == 0 else 1].plot(tr.t[sel], tr.tau[sel, 1], lw=0.8)
         ax[0 if phi == 0 else 1].set_title(f"τ_m2, 0.9–1.0 s, {'sgn' if phi == 0 else f'φ = {phi:g}'}")
         ax[0 if phi == 0 else 1].set_xlabel("t (s)")
-    save(fig, "arm_torque_zoom.png")
+    save_png(fig, out_dir, "arm_torque_zoom.png", names)
 
     keep = figures["arm_k2"]
     fig, ax = plt.subplots(1, 2, figsize=(11, 3.8))
@@ -74,7 +69,7 @@ def write_plots(out_dir: Path, figures: dict) -> list[str]:
         )
         a.set_xlabel("t (s)")
         a.legend(fontsize=8)
-    save(fig, "arm_fast_mode_damping.png")
+    save_png(fig, out_dir, "arm_fast_mode_damping.png", names)
 
     kvs, k2s, rate = figures["stability_map"]
     fig, ax = plt.subplots(figsize=(6.5, 5))
@@ -91,7 +86,7 @@ def write_plots(out_dir: Path, figures: dict) -> list[str]:
         fontsize=9,
     )
     fig.colorbar(mesh, ax=ax, label=f"clipped to ±20 (max |rate| {lim:.0f})")
-    save(fig, "arm_stability_map.png")
+    save_png(fig, out_dir, "arm_stability_map.png", names)
 
     keep = figures["link_sgn_vs_layer"]
     keep2 = figures["link_k2"]
@@ -111,7 +106,7 @@ def write_plots(out_dir: Path, figures: dict) -> list[str]:
     for a in ax:
         a.set_xlabel("t (s)")
         a.legend(fontsize=8)
-    save(fig, "link_sliding_mode.png")
+    save_png(fig, out_dir, "link_sliding_mode.png", names)
     return names
 
 

@@ -15,6 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..figures import save_png
 from ..formatting import fmt, json_clean
 from . import linear
 from .evaluation import RECORD_KEYS
@@ -87,10 +88,7 @@ def write_figures(out: Path, uset, cases, records: list[dict], summaries: list[d
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3, which="both")
     ax.set_title(f"SSE over {summaries[0]['plants'] if summaries else 0} plants of the uncertainty set")
-    fig.tight_layout()
-    fig.savefig(out / "sse_boxplot.png", dpi=110)
-    plt.close(fig)
-    written.append("sse_boxplot.png")
+    save_png(fig, out, "sse_boxplot.png", written)
 
     # Stability maps over two parameters (m_link and K by default): the linear verdict's ρ on a grid
     # (the other parameters at their nominal values), and the evaluated plants on top.
@@ -145,10 +143,7 @@ def write_figures(out: Path, uset, cases, records: list[dict], summaries: list[d
             f"(map: other parameters nominal; markers: the evaluated plants)",
             fontsize=9,
         )
-        fig.tight_layout()
-        fig.savefig(out / "stability_map.png", dpi=110)
-        plt.close(fig)
-        written.append("stability_map.png")
+        save_png(fig, out, "stability_map.png", written)
     return written
 
 
