@@ -94,6 +94,18 @@ def _eig_summary(lin: Linearisation) -> dict:
     }
 
 
+def _fast_mode_row(stiffness: float, gains: dict, metrics: dict, lin: Linearisation) -> dict:
+    """A run of the fast-mode damping sweep (arm and link alike): its setting, measures and linear rates."""
+    return {
+        "stiffness": stiffness,
+        "phi": gains["phi"],
+        "K2": gains["K2"],
+        **metrics,
+        "linear_max_re": json_round(lin.continuous_rate()),
+        "linear_sampled_rate": json_round(lin.sampled_rate()),
+    }
+
+
 def study_arm(quick: bool, figures: dict) -> dict:
     ref = CosineRise(q0=HANGING, amplitude=A2)
     out: dict = {}
@@ -156,16 +168,7 @@ def study_arm(quick: bool, figures: dict) -> dict:
                     gains = {**ARM_GAINS, "phi": phi, "K2": k2}
                     tr = loop.simulate(ref, HORIZON, H, gains=gains, max_error=MAX_ERROR)
                     lin = linearise_arm(gains, arm)
-                    rows.append(
-                        {
-                            "stiffness": K,
-                            "phi": phi,
-                            "K2": k2,
-                            **arm_metrics(tr, gains),
-                            "linear_max_re": json_round(lin.continuous_rate()),
-                            "linear_sampled_rate": json_round(lin.sampled_rate()),
-                        }
-                    )
+                    rows.append(_fast_mode_row(K, gains, arm_metrics(tr, gains), lin))
                     if phi == ARM_LAYER and k2 in (0.0, 10.0):
                         keep[(K, k2)] = tr
         out["fast_mode_damping"] = {"gains": ARM_GAINS, "rows": rows}
@@ -296,16 +299,7 @@ def study_link(quick: bool, figures: dict) -> dict:
                     gains = {**LINK_GAINS, "phi": phi, "K2": k2}
                     tr, m = link_run(loop, gains, ref)
                     lin = linearise_link(gains, link)
-                    rows.append(
-                        {
-                            "stiffness": K,
-                            "phi": phi,
-                            "K2": k2,
-                            **m,
-                            "linear_max_re": json_round(lin.continuous_rate()),
-                            "linear_sampled_rate": json_round(lin.sampled_rate()),
-                        }
-                    )
+                    rows.append(_fast_mode_row(K, gains, m, lin))
                     if phi == LINK_LAYER and k2 in (0.0, 0.1) and K == PLANT["K"]:
                         keep[k2] = tr
         out["fast_mode_damping"] = {"gains": LINK_GAINS, "rows": rows}
