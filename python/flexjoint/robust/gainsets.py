@@ -59,20 +59,28 @@ def fmu_modes(controller_fmu: str | Path) -> tuple[str, ...]:
     return tuple(item.name for item in mode.declaredType.items)
 
 
+def _mode(text, have: tuple[str, ...], where: str = "", short_names: bool = False) -> str:
+    """The FMU mode name of a controller name, which the FMU must have (``have``) and this study must
+    have a linear model of; the errors start with ``where`` (a gains file's table) when given."""
+    mode = linear.mode_name(str(text))
+    if mode not in have:
+        hint = f"; short names {', '.join(sorted(set(linear.SHORT.values())))}" if short_names else ""
+        prefix = f"{where}: " if where else ""
+        raise GainError(
+            f"{prefix}controller {text!r}: the controller FMU has no such mode (it has {', '.join(have)}{hint})"
+        )
+    if mode not in linear.MODES:
+        raise GainError(f"{where or f'controller {text!r}'}: the robust study has no linear model of mode {mode!r}")
+    return mode
+
+
 def check_modes(names: list[str], controller_fmu: str | Path) -> tuple[str, ...]:
     """The FMU mode names for these controller names; a clear error for one the FMU does not have
     (or one this study has no linear model of)."""
     have = fmu_modes(controller_fmu)
     out = []
     for text in names:
-        mode = linear.mode_name(text)
-        if mode not in have:
-            raise GainError(
-                f"controller {text!r}: the controller FMU has no such mode (it has "
-                f"{', '.join(have)}; short names {', '.join(sorted(set(linear.SHORT.values())))})"
-            )
-        if mode not in linear.MODES:
-            raise GainError(f"controller {text!r}: the robust study has no linear model of mode {mode!r}")
+        mode = _mode(text, have, short_names=True)
         if mode not in out:
             out.append(mode)
     if not out:
@@ -149,14 +157,7 @@ def from_file(path: str | Path, controller_fmu: str | Path) -> list[GainSet]:
             raise GainError(f'{where}: expected a table with controller = "ndc" | "ppi" | "smc" and gains')
         if name in BUILT_IN or name.startswith("robust-"):
             raise GainError(f"{where}: the name {name!r} is reserved")
-        mode = linear.mode_name(str(spec["controller"]))
-        if mode not in modes:
-            raise GainError(
-                f"{where}: controller {spec['controller']!r}: the controller FMU has no such mode "
-                f"(it has {', '.join(modes)})"
-            )
-        if mode not in linear.MODES:
-            raise GainError(f"{where}: the robust study has no linear model of mode {mode!r}")
+        mode = _mode(spec["controller"], modes, where)
         gains = check_gains(name, mode, {k: v for k, v in spec.items() if k != "controller"}, where)
         out.append(GainSet(name, mode, gains, str(path)))
     return out
