@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from ..figures import save_png
-from ..formatting import fmt, json_clean
+from ..formatting import fmt, json_clean, markdown_table
 from . import linear
 from .evaluation import RECORD_KEYS
 
@@ -162,29 +162,25 @@ def _summary_table(summaries: list[dict]) -> str:
         "max peak torque [N·m]",
         "max ρ",
     ]
-    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    body = []
     for s in summaries:
-        lines.append(
-            "| "
-            + " | ".join(
-                [
-                    s["gain_set"],
-                    linear.LABEL[s["controller"]],
-                    _sse_text(s["nominal_sse"]),
-                    _sse_text(s["worst_sse"]),
-                    _sse_text(s["p95_sse"]),
-                    _sse_text(s["mean_sse"]),
-                    _sse_text(s["cvar95_sse"]),
-                    f"{100 * s['fraction_stable']:.1f} % ({s['plants'] - s['unstable']}/{s['plants']})",
-                    fmt(s["worst_overshoot_pct"], 3),
-                    f"{s['not_settled']}/{s['plants']}",
-                    fmt(s["max_peak_torque"], 4),
-                    fmt(s["max_rho"], 8),
-                ]
-            )
-            + " |"
+        body.append(
+            [
+                s["gain_set"],
+                linear.LABEL[s["controller"]],
+                _sse_text(s["nominal_sse"]),
+                _sse_text(s["worst_sse"]),
+                _sse_text(s["p95_sse"]),
+                _sse_text(s["mean_sse"]),
+                _sse_text(s["cvar95_sse"]),
+                f"{100 * s['fraction_stable']:.1f} % ({s['plants'] - s['unstable']}/{s['plants']})",
+                fmt(s["worst_overshoot_pct"], 3),
+                f"{s['not_settled']}/{s['plants']}",
+                fmt(s["max_peak_torque"], 4),
+                fmt(s["max_rho"], 8),
+            ]
         )
-    return "\n".join(lines)
+    return markdown_table(head, body, escape=False)
 
 
 def _tuning_table(tunings, summaries: list[dict]) -> str:
@@ -200,7 +196,7 @@ def _tuning_table(tunings, summaries: list[dict]) -> str:
         "fraction stable: start → robust",
         "evaluations (simulated)",
     ]
-    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    body = []
     for t in tunings:
         a, b = by.get((t.start_name, t.controller)), by.get((t.name, t.controller))
         start_worst = (
@@ -212,24 +208,20 @@ def _tuning_table(tunings, summaries: list[dict]) -> str:
         def pair(key, f=_sse_text, a=a, b=b):  # this row's a and b
             return f"{f(a[key]) if a else '—'} → {f(b[key]) if b else '—'}"
 
-        lines.append(
-            "| "
-            + " | ".join(
-                [
-                    t.name,
-                    linear.LABEL[t.controller],
-                    t.start_name,
-                    f"{start_worst} → {_sse_text(t.worst_sse) if t.feasible else 'no feasible gain set found'}",
-                    pair("nominal_sse"),
-                    pair("worst_sse"),
-                    pair("mean_sse"),
-                    pair("fraction_stable", lambda x: f"{100 * x:.1f} %"),
-                    f"{t.nfev} ({t.simulated})",
-                ]
-            )
-            + " |"
+        body.append(
+            [
+                t.name,
+                linear.LABEL[t.controller],
+                t.start_name,
+                f"{start_worst} → {_sse_text(t.worst_sse) if t.feasible else 'no feasible gain set found'}",
+                pair("nominal_sse"),
+                pair("worst_sse"),
+                pair("mean_sse"),
+                pair("fraction_stable", lambda x: f"{100 * x:.1f} %"),
+                f"{t.nfev} ({t.simulated})",
+            ]
         )
-    return "\n".join(lines)
+    return markdown_table(head, body, escape=False)
 
 
 def _gains_table(cases) -> str:
@@ -241,16 +233,8 @@ def _gains_table(cases) -> str:
     for m in modes:
         mine = [c for c in cases if c.controller == m]
         names = linear.ALL_GAINS[m]
-        lines = [
-            f"**{linear.LABEL[m]}**",
-            "",
-            "| gain set | " + " | ".join(names) + " |",
-            "|---|" + "---|" * len(names),
-        ]
-        for c in mine:
-            g = c.gains_dict
-            lines.append(f"| {c.gain_set} | " + " | ".join(fmt(g[n], 5) for n in names) + " |")
-        parts.append("\n".join(lines))
+        body = [[c.gain_set, *(fmt(c.gains_dict[n], 5) for n in names)] for c in mine]
+        parts.append(f"**{linear.LABEL[m]}**\n\n" + markdown_table(["gain set", *names], body, escape=False))
     return "\n\n".join(parts)
 
 
