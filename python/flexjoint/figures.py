@@ -58,19 +58,28 @@ def write_figures(out: Path, results: list[dict], best_stable) -> list[str]:
         return [(label, r) for label, r in chosen if r["columns"]]
 
     styles = {"NDC": "-", "P-PI": "--"}
+
+    def style(label):
+        return styles[label.split(",")[0]]
+
+    def link_angles(ax, chosen, until=np.inf):
+        """The reference (of the first run) and every run's link angle, up to t = until."""
+        c0 = chosen[0][1]["columns"]
+        sel = c0["t"] <= until
+        ax.plot(c0["t"][sel], c0["theta_ref"][sel], "k:", lw=1, label="reference")
+        for label, r in chosen:
+            c = r["columns"]
+            sel = c["t"] <= until
+            ax.plot(c["t"][sel], c["theta_l"][sel], style(label), lw=1.2, label=label)
+
     # Fig. 5: step response and Γ(e)
     step = sets("step")
     if step:
         fig, (ax1, ax3, ax2) = plt.subplots(3, 1, figsize=(8, 10))
-        c0 = step[0][1]["columns"]
-        zoom = c0["t"] <= min(0.3, c0["t"][-1])
-        for ax, sel in ((ax1, slice(None)), (ax3, zoom)):
-            ax.plot(c0["t"][sel], c0["theta_ref"][sel], "k:", lw=1, label="reference")
+        link_angles(ax1, step)
+        link_angles(ax3, step, until=min(0.3, step[0][1]["columns"]["t"][-1]))
         for label, r in step:
             c = r["columns"]
-            ax1.plot(c["t"], c["theta_l"], styles[label.split(",")[0]], lw=1.2, label=label)
-            sel = c["t"] <= c0["t"][zoom][-1]
-            ax3.plot(c["t"][sel], c["theta_l"][sel], styles[label.split(",")[0]], lw=1.2, label=label)
             if "gamma" in c:
                 ax2.plot(c["t"], c["gamma"], lw=1.2, label=label)
         _decorate(ax1, ylabel="link angle θ_l [rad]", title="Step response (cf. paper 1, Fig. 5a)", legend=True)
@@ -87,12 +96,10 @@ def write_figures(out: Path, results: list[dict], best_stable) -> list[str]:
     sine = sets("sine")
     if sine:
         fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(8, 7), sharex=True)
-        c0 = sine[0][1]["columns"]
-        ax1.plot(c0["t"], c0["theta_ref"], "k:", lw=1, label="reference")
+        link_angles(ax1, sine)
         for label, r in sine:
             c = r["columns"]
-            ax1.plot(c["t"], c["theta_l"], styles[label.split(",")[0]], lw=1.2, label=label)
-            ax2.plot(c["t"], c["e"], styles[label.split(",")[0]], lw=1.2, label=label)
+            ax2.plot(c["t"], c["e"], style(label), lw=1.2, label=label)
         _decorate(ax1, ylabel="link angle θ_l [rad]", title="Sinusoidal response (cf. paper 1, Fig. 6a)", legend=True)
         _decorate(
             ax2,
