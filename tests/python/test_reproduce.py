@@ -5,9 +5,6 @@ from __future__ import annotations
 import csv
 import json
 import math
-import os
-import subprocess
-import sys
 import time
 
 import jsonschema
@@ -16,6 +13,7 @@ import pytest
 from flexjoint import FmuError
 from flexjoint.experiments import Experiment, simulate
 from flexjoint.paper import ALL_GAIN_NAMES, NDC, PPI, TABLE_2
+from helpers import run_flexjoint
 
 NUMBER_OR_NULL = {"type": ["number", "null"]}
 ROUTH = {
@@ -60,9 +58,8 @@ SCHEMA = {
 
 
 def run_main(args, env=None, timeout=120):
-    cmd = [sys.executable, "-m", "flexjoint", "reproduce", *args]
     t0 = time.perf_counter()
-    done = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, env={**os.environ, **(env or {})})
+    done = run_flexjoint("reproduce", *args, timeout=timeout, env=env)
     return done, time.perf_counter() - t0
 
 
@@ -158,23 +155,8 @@ def test_environment_variable_selects_the_reduced_setting(tmp_path):
 
 def test_simulate_command_line(tmp_path):
     path = tmp_path / "run.csv"
-    cmd = [
-        sys.executable,
-        "-m",
-        "flexjoint",
-        "simulate",
-        "--controller",
-        "ppi",
-        "--experiment",
-        "step",
-        "--horizon",
-        "0.5",
-        "--csv",
-        str(path),
-        "--long-factor",
-        "0",
-    ]
-    done = subprocess.run(cmd, capture_output=True, text=True, timeout=60)
+    args = "simulate --controller ppi --experiment step --horizon 0.5 --long-factor 0".split()
+    done = run_flexjoint(*args, "--csv", str(path), timeout=60)
     assert done.returncode == 0, done.stderr
     row = json.loads(done.stdout)
     assert row["gains"] == TABLE_2[PPI] and row["stable"] in (True, False)

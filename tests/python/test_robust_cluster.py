@@ -20,25 +20,9 @@ from pathlib import Path
 import pytest
 
 from flexjoint.robust.study import Options, run
+from helpers import uncertainty_set
 
-SET = """
-[parameters.m_link]
-range = [0.0, 1.0]
-[parameters.K]
-nominal = 10.658
-relative = 0.2
-[parameters.C]
-range = [0.0, 0.01]
-[plant]
-d_link = 0.5
-[experiment]
-kind = "step"
-horizon = 0.5
-h = 0.001
-[sampling]
-seed = 5
-samples = 30
-"""
+SET = uncertainty_set(m_link=1.0, k_relative=0.2, horizon=0.5, seed=5, samples=30, damping=0.01, d_link=0.5)
 DATA_FILES = ("evaluations.csv", "evaluations.json", "summary.json")
 START_TIMEOUT = 60.0
 

@@ -16,22 +16,9 @@ from flexjoint.paper import NDC, PLANT, PPI, TABLE_2, TABLE_3
 from flexjoint.robust import gainsets, linear
 from flexjoint.robust.uncertainty import DEFAULT_FILE, UncertaintyError, from_dict, load
 from flexjoint.stability import closed_loop_matrix, sampled_matrix
+from helpers import uncertainty_set
 
-SMALL = """
-[parameters.m_link]
-range = [0.0, 0.3]
-[parameters.K]
-nominal = 10.658
-relative = 0.1
-[experiment]
-kind = "step"
-horizon = 0.3
-h = 0.001
-[sampling]
-seed = 3
-samples = 2
-tune_samples = 1
-"""
+SMALL = uncertainty_set(m_link=0.3, k_relative=0.1, horizon=0.3, seed=3, samples=2, tune_samples=1)
 
 
 def test_default_set_is_the_issue_s_set():

@@ -13,22 +13,9 @@ from flexjoint.experiments import Experiment
 from flexjoint.paper import NDC, PPI, TABLE_2
 from flexjoint.robust.study import Options, run
 from flexjoint.stability import analyse
+from helpers import uncertainty_set
 
-SET = """
-[parameters.m_link]
-range = [0.0, 0.3]
-[parameters.K]
-nominal = 10.658
-relative = 0.1
-[experiment]
-kind = "step"
-horizon = 0.5
-h = 0.001
-[sampling]
-seed = 3
-samples = 4
-tune_samples = 2
-"""
+SET = uncertainty_set(m_link=0.3, k_relative=0.1, horizon=0.5, seed=3, samples=4, tune_samples=2)
 
 
 @pytest.fixture(scope="module")

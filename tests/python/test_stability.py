@@ -4,8 +4,6 @@ from __future__ import annotations
 
 import json
 import math
-import subprocess
-import sys
 
 import numpy as np
 import pytest
@@ -22,6 +20,7 @@ from flexjoint.stability import (
     routh_first_column,
     sampled_matrix,
 )
+from helpers import run_flexjoint
 
 JM, JL, K = PLANT["J_m"], PLANT["J_l"], PLANT["K"]
 RNG_SEED = 20240611
@@ -241,21 +240,8 @@ def test_long_run_sees_a_slow_divergence_the_window_hides():
 
 
 def test_stability_command_line():
-    cmd = [
-        sys.executable,
-        "-m",
-        "flexjoint",
-        "stability",
-        "--controller",
-        "ndc",
-        "--gains-from",
-        "table3",
-        "--experiment",
-        "sine",
-        "--long-factor",
-        "0",
-    ]
-    done = subprocess.run(cmd, capture_output=True, text=True, timeout=60)
+    args = "stability --controller ndc --gains-from table3 --experiment sine --long-factor 0".split()
+    done = run_flexjoint(*args, timeout=60)
     assert done.returncode == 0, done.stderr
     out = json.loads(done.stdout)
     assert out["routh"] == {"C1": True, "C2": True, "C3": True, "C4": True}

@@ -4,8 +4,6 @@ from __future__ import annotations
 
 import json
 import math
-import subprocess
-import sys
 
 import numpy as np
 import pytest
@@ -15,6 +13,7 @@ from flexjoint.metrics import error_at_sampling_times, metrics, sse
 from flexjoint.paper import GENERIC, NDC, PPI, TABLE_2
 from flexjoint.stability import closed_loop_matrix, sampled_matrix
 from flexjoint.tuning import FAIL, tune
+from helpers import run_flexjoint
 
 SHORT_STEP = Experiment("step", horizon=0.3)
 
@@ -100,28 +99,8 @@ def test_step_metrics_of_a_known_trajectory():
 
 def test_tune_command_line(tmp_path):
     out = tmp_path / "tune.json"
-    cmd = [
-        sys.executable,
-        "-m",
-        "flexjoint",
-        "tune",
-        "--controller",
-        "ppi",
-        "--experiment",
-        "sine",
-        "--horizon",
-        "0.3",
-        "--maxfev",
-        "15",
-        "--start",
-        "generic",
-        "--stability-aware",
-        "--json",
-        str(out),
-        "--long-factor",
-        "2",
-    ]
-    done = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
+    args = "tune --controller ppi --experiment sine --horizon 0.3 --maxfev 15 --start generic --stability-aware".split()
+    done = run_flexjoint(*args, "--json", str(out), "--long-factor", "2", timeout=120)
     assert done.returncode == 0, done.stderr
     assert "evaluations, best SSE" in done.stderr  # progress is shown
     data = json.loads(out.read_text())
