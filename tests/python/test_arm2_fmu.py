@@ -54,17 +54,8 @@ CONTROLLER_DEFAULTS = {
     "gamma2": 0.0,
     "phi": 0.0,
     "K2": 10.0,
-    "m1_hat": 1.0,
-    "m2_hat": 1.0,
-    "l1_hat": 0.4,
-    "l2_hat": 0.4,
-    "lc1_hat": 0.2,
-    "lc2_hat": 0.2,
-    "I1_hat": 0.4 * 0.4 / 12.0,
-    "I2_hat": 0.4 * 0.4 / 12.0,
-    "J1_hat": 0.05,
-    "J2_hat": 0.05,
-    "g_hat": 9.81,
+    # the controller's nominal model (no joint stiffness in it) defaults to the arm's own defaults
+    **{f"{k}_hat": ARM_DEFAULTS[k] for k in ("m1", "m2", "l1", "l2", "lc1", "lc2", "I1", "I2", "J1", "J2", "g")},
 }
 DEFLECTED = {"q1_start": -1.0, "q2_start": 0.5, "theta1_start": -0.98, "theta2_start": 0.49}
 

@@ -72,20 +72,25 @@ def reference(which, values):
 # --------------------------------------------------------------------------- fmpy's solvers
 
 
+def cvode_me(path, values, rtol):
+    """fmpy's CVODE on the FMU's Model Exchange face over [0, T_END], output every 1 ms."""
+    return fmpy.simulate_fmu(
+        path,
+        fmi_type="ModelExchange",
+        solver="CVode",
+        relative_tolerance=rtol,
+        stop_time=T_END,
+        output_interval=1e-3,
+        start_values=values,
+    )
+
+
 @pytest.mark.parametrize("which, case, values", CASES, ids=[f"{w}-{c}" for w, c, _ in CASES])
 def test_cvode_model_exchange_matches_reference_and_co_simulation(
     which, case, values, plant_fmu_path, arm2_fmu_path, report
 ):
     path = fmu_path(which, plant_fmu_path, arm2_fmu_path)
-    me = fmpy.simulate_fmu(
-        path,
-        fmi_type="ModelExchange",
-        solver="CVode",
-        relative_tolerance=1e-10,
-        stop_time=T_END,
-        output_interval=1e-3,
-        start_values=values,
-    )
+    me = cvode_me(path, values, 1e-10)
     cs = fmpy.simulate_fmu(path, fmi_type="CoSimulation", stop_time=T_END, output_interval=1e-3, start_values=values)
     np.testing.assert_allclose(me["time"], GRID, atol=1e-12)
     expected = reference(which, values)
@@ -102,15 +107,7 @@ def test_cvode_model_exchange_matches_reference_and_co_simulation(
 def test_cvode_converges_on_the_arm_as_its_tolerance_tightens(which, case, values, arm2_fmu_path, report):
     """The arm's 1.9e-6 rad at rtol 1e-10 is CVODE's error, not the FMU's: at rtol 1e-12 every case
     is within 1e-7 rad of the reference (measured 9e-9 .. 4e-8)."""
-    me = fmpy.simulate_fmu(
-        arm2_fmu_path,
-        fmi_type="ModelExchange",
-        solver="CVode",
-        relative_tolerance=1e-12,
-        stop_time=T_END,
-        output_interval=1e-3,
-        start_values=values,
-    )
+    me = cvode_me(arm2_fmu_path, values, 1e-12)
     err = angle_error(states_of(me, which), reference(which, values), which)
     report(f"arm {case}: CVODE ME at rtol 1e-12 vs reference {err:.2e} rad")
     assert err <= 1e-7

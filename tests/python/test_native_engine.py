@@ -46,22 +46,20 @@ def same_trajectory(a, b) -> None:
         same_bits(column, b.columns()[name], name)
 
 
+def _both_engines(loop_class, *fmus):
+    """One loop of these FMUs per engine, closed after the module's tests."""
+    with loop_class(*fmus, engine="python") as python, loop_class(*fmus, engine="native") as native_loop:
+        yield {"python": python, "native": native_loop}
+
+
 @pytest.fixture(scope="module")
 def loops(plant_fmu_path, controller_fmu_path):
-    with (
-        ClosedLoop(plant_fmu_path, controller_fmu_path, engine="python") as python,
-        ClosedLoop(plant_fmu_path, controller_fmu_path, engine="native") as native_loop,
-    ):
-        yield {"python": python, "native": native_loop}
+    yield from _both_engines(ClosedLoop, plant_fmu_path, controller_fmu_path)
 
 
 @pytest.fixture(scope="module")
 def arm_loops(arm2_fmu_path, arm2_controller_fmu_path):
-    with (
-        Arm2Loop(arm2_fmu_path, arm2_controller_fmu_path, engine="python") as python,
-        Arm2Loop(arm2_fmu_path, arm2_controller_fmu_path, engine="native") as native_loop,
-    ):
-        yield {"python": python, "native": native_loop}
+    yield from _both_engines(Arm2Loop, arm2_fmu_path, arm2_controller_fmu_path)
 
 
 def test_native_is_the_default_engine(plant_fmu_path, controller_fmu_path, monkeypatch):
