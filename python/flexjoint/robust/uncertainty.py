@@ -102,16 +102,8 @@ class Parameter:
         return np.clip(truncnorm.ppf(u, a, b, loc=self.nominal, scale=self.std), self.low, self.high)
 
     def describe(self) -> dict:
-        d = {
-            "name": self.name,
-            "low": self.low,
-            "high": self.high,
-            "nominal": self.nominal,
-            "distribution": self.distribution,
-        }
-        if self.std is not None:
-            d["std"] = self.std
-        return d
+        optional = ("std",) if self.std is not None else ()
+        return {k: getattr(self, k) for k in ("name", "low", "high", "nominal", "distribution", *optional)}
 
 
 @dataclass(frozen=True)
@@ -138,16 +130,8 @@ class ExperimentSpec:
         return Step(self.amplitude) if self.kind == "step" else Sine(self.amplitude, self.frequency)
 
     def describe(self) -> dict:
-        d = {
-            "kind": self.kind,
-            "amplitude": self.amplitude,
-            "horizon": self.horizon,
-            "h": self.h,
-            "velocity_feedback": self.velocity_feedback,
-        }
-        if self.kind == "sine":
-            d["frequency"] = self.frequency
-        return d
+        optional = ("frequency",) if self.kind == "sine" else ()  # a step has no frequency
+        return {k: getattr(self, k) for k in ("kind", "amplitude", "horizon", "h", "velocity_feedback", *optional)}
 
 
 @dataclass(frozen=True)
