@@ -23,6 +23,17 @@ def _decorate(ax, ylabel=None, xlabel=None, title=None, legend=False) -> None:
     ax.grid(alpha=0.3)
 
 
+def save_png(fig, out: Path, name: str, written: list[str]) -> None:
+    """Lays the figure out, writes it as out/name (110 dpi, as every PNG of the reports), closes it and
+    appends its name to ``written``."""
+    import matplotlib.pyplot as plt
+
+    fig.tight_layout()
+    fig.savefig(out / name, dpi=110)
+    plt.close(fig)
+    written.append(name)
+
+
 def write_figures(out: Path, results: list[dict], best_stable) -> list[str]:
     """Writes the figures; `best_stable(rows, experiment, controller)` picks the tuned set to show."""
     import matplotlib
@@ -47,19 +58,28 @@ def write_figures(out: Path, results: list[dict], best_stable) -> list[str]:
         return [(label, r) for label, r in chosen if r["columns"]]
 
     styles = {"NDC": "-", "P-PI": "--"}
+
+    def style(label):
+        return styles[label.split(",")[0]]
+
+    def link_angles(ax, chosen, until=np.inf):
+        """The reference (of the first run) and every run's link angle, up to t = until."""
+        c0 = chosen[0][1]["columns"]
+        sel = c0["t"] <= until
+        ax.plot(c0["t"][sel], c0["theta_ref"][sel], "k:", lw=1, label="reference")
+        for label, r in chosen:
+            c = r["columns"]
+            sel = c["t"] <= until
+            ax.plot(c["t"][sel], c["theta_l"][sel], style(label), lw=1.2, label=label)
+
     # Fig. 5: step response and Γ(e)
     step = sets("step")
     if step:
         fig, (ax1, ax3, ax2) = plt.subplots(3, 1, figsize=(8, 10))
-        c0 = step[0][1]["columns"]
-        zoom = c0["t"] <= min(0.3, c0["t"][-1])
-        for ax, sel in ((ax1, slice(None)), (ax3, zoom)):
-            ax.plot(c0["t"][sel], c0["theta_ref"][sel], "k:", lw=1, label="reference")
+        link_angles(ax1, step)
+        link_angles(ax3, step, until=min(0.3, step[0][1]["columns"]["t"][-1]))
         for label, r in step:
             c = r["columns"]
-            ax1.plot(c["t"], c["theta_l"], styles[label.split(",")[0]], lw=1.2, label=label)
-            sel = c["t"] <= c0["t"][zoom][-1]
-            ax3.plot(c["t"][sel], c["theta_l"][sel], styles[label.split(",")[0]], lw=1.2, label=label)
             if "gamma" in c:
                 ax2.plot(c["t"], c["gamma"], lw=1.2, label=label)
         _decorate(ax1, ylabel="link angle θ_l [rad]", title="Step response (cf. paper 1, Fig. 5a)", legend=True)
@@ -71,20 +91,15 @@ def write_figures(out: Path, results: list[dict], best_stable) -> list[str]:
             title="Nonlinear damping function over time (cf. Fig. 5b)",
             legend=True,
         )
-        fig.tight_layout()
-        fig.savefig(out / "fig5_step.png", dpi=110)
-        plt.close(fig)
-        written.append("fig5_step.png")
+        save_png(fig, out, "fig5_step.png", written)
     # Fig. 6: sine response and error
     sine = sets("sine")
     if sine:
         fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(8, 7), sharex=True)
-        c0 = sine[0][1]["columns"]
-        ax1.plot(c0["t"], c0["theta_ref"], "k:", lw=1, label="reference")
+        link_angles(ax1, sine)
         for label, r in sine:
             c = r["columns"]
-            ax1.plot(c["t"], c["theta_l"], styles[label.split(",")[0]], lw=1.2, label=label)
-            ax2.plot(c["t"], c["e"], styles[label.split(",")[0]], lw=1.2, label=label)
+            ax2.plot(c["t"], c["e"], style(label), lw=1.2, label=label)
         _decorate(ax1, ylabel="link angle θ_l [rad]", title="Sinusoidal response (cf. paper 1, Fig. 6a)", legend=True)
         _decorate(
             ax2,
@@ -93,10 +108,7 @@ def write_figures(out: Path, results: list[dict], best_stable) -> list[str]:
             title="Tracking error (cf. Fig. 6b)",
             legend=True,
         )
-        fig.tight_layout()
-        fig.savefig(out / "fig6_sine.png", dpi=110)
-        plt.close(fig)
-        written.append("fig6_sine.png")
+        save_png(fig, out, "fig6_sine.png", written)
     # cost versus evaluation
     tuned = [r for r in main if r["tuning"]]
     if tuned:
@@ -120,10 +132,7 @@ def write_figures(out: Path, results: list[dict], best_stable) -> list[str]:
                 ax.set_ylabel("best SSE so far")
                 ax.grid(alpha=0.3, which="both")
                 ax.legend(fontsize=7)
-        fig.tight_layout()
-        fig.savefig(out / "cost_vs_evaluation.png", dpi=110)
-        plt.close(fig)
-        written.append("cost_vs_evaluation.png")
+        save_png(fig, out, "cost_vs_evaluation.png", written)
     # damping sweep of the paper's gains
     sweep = [r["row"] for r in results if r["row"]["group"] == "sweep-C"]
     if sweep:
@@ -153,8 +162,5 @@ def write_figures(out: Path, results: list[dict], best_stable) -> list[str]:
                 title=f"{kind}: paper's gains vs damping (filled = stable)",
                 legend=True,
             )
-        fig.tight_layout()
-        fig.savefig(out / "sweep_damping.png", dpi=110)
-        plt.close(fig)
-        written.append("sweep_damping.png")
+        save_png(fig, out, "sweep_damping.png", written)
     return written
