@@ -73,7 +73,9 @@ const BAD: [(&str, &str); 7] = [
 fn call_bad(i: &Instance<'_>, bad: usize, time: f64) -> sys::fmi3Status {
     let (lib, c, fmu) = (&i.fmu.lib, i.c, i.fmu);
     let output = fmu.with("output", "Float64")[0].vr;
-    let input = fmu.with("input", "Float64").first().map_or(output, |v| v.vr);
+    // A settable Float64: an input, or for a model without one (a source) a tunable parameter.
+    let tunable = fmu.with("parameter", "Float64").into_iter().find(|v| v.variability == "tunable");
+    let input = fmu.with("input", "Float64").first().copied().or(tunable).map_or(output, |v| v.vr);
     let mut y = [0.0f64; 2];
     let x = vec![0.0f64; fmu.nx + 1];
     let (mut b, mut last) = (false, 0.0);
