@@ -26,18 +26,24 @@ fn running(fmu: &Fmu3) -> Instance<'_> {
 }
 
 /// `steps` steps of 1 ms from `t0` with input k set to 0.1·(seed + k + 1)·sin(…); the outputs
-/// after each step, as bits.
+/// after each step, as bits. A model without inputs (a source) gets its tunable parameters
+/// driven instead, with 0.1·(seed + k + 1)·(1.5 + sin(…)), positive for those bounded below by 0.
 fn run(i: &Instance<'_>, seed: usize, t0: f64, steps: usize) -> Rows {
     let fmu = i.fmu;
-    let inputs: Vec<u32> = fmu.with("input", "Float64").iter().map(|v| v.vr).collect();
+    let mut inputs: Vec<u32> = fmu.with("input", "Float64").iter().map(|v| v.vr).collect();
+    let source = inputs.is_empty();
+    if source {
+        let parameters = fmu.with("parameter", "Float64");
+        inputs = parameters.iter().filter(|v| v.variability == "tunable").map(|v| v.vr).collect();
+    }
     let outputs: Vec<u32> = fmu.with("output", "Float64").iter().map(|v| v.vr).collect();
     let mut y = vec![0.0; outputs.len()];
     let (mut b, mut last) = (false, 0.0);
     (0..steps)
         .map(|k| {
             let t = t0 + k as f64 * 1e-3;
-            let u: Vec<f64> =
-                (0..inputs.len()).map(|j| 0.1 * (seed + j + 1) as f64 * (7.0 * t + j as f64).sin()).collect();
+            let wave = |j: usize| (7.0 * t + j as f64).sin() + if source { 1.5 } else { 0.0 };
+            let u: Vec<f64> = (0..inputs.len()).map(|j| 0.1 * (seed + j + 1) as f64 * wave(j)).collect();
             // SAFETY: header-typed calls on a live instance, arrays as long as stated.
             unsafe {
                 assert_eq!(fmu.lib.fmi3SetFloat64(i.c, inputs.as_ptr(), inputs.len(), u.as_ptr(), u.len()), OK);
