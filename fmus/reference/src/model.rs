@@ -31,6 +31,10 @@ impl Profile {
         if t < self.start_time {
             return [self.offset, 0.0, 0.0];
         }
+        if self.sine == 0.0 && self.cosine == 0.0 {
+            // A step needs no phase, which would overflow to a NaN at times near f64::MAX.
+            return [self.offset + self.step, 0.0, 0.0];
+        }
         let w = 2.0 * std::f64::consts::PI * self.frequency;
         let (s, c) = (w * (t - self.start_time)).sin_cos();
         [

@@ -110,7 +110,11 @@ impl Fmu {
             |variability: &str| first(&|v| v.causality == "parameter" && v.variability == variability && v.is_real());
         let integer_vrs: Vec<u32> = self.variables.iter().filter(|v| v.is_integer()).map(|v| v.vr).collect();
         let roles = Roles {
-            input: first(&|v| v.causality == "input" && v.is_real()).expect("a Real input"),
+            // A source (no inputs) stands its first tunable Real parameter in: in Co-Simulation
+            // it is settable in the same states as an input.
+            input: first(&|v| v.causality == "input" && v.is_real())
+                .or_else(|| parameter("tunable"))
+                .expect("a Real input or tunable parameter"),
             output: first(&|v| v.causality == "output" && v.is_real()).expect("a Real output"),
             tunable: parameter("tunable"),
             fixed: parameter("fixed"),
@@ -212,7 +216,7 @@ impl Fmu {
         }
     }
 }
-
+/// The first Real input; for a source without inputs, its first tunable Real parameter.
 /// Variables by role (see [`Fmu::roles`]).
 #[derive(Clone, Copy)]
 pub struct Roles {

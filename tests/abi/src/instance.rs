@@ -210,10 +210,17 @@ impl Instance {
         blob_phase(&blob).ok_or_else(|| "no phase in the serialized state".to_string())
     }
 
-    /// Sets every Real input to [`input_value`]`(k, i)`.
+    /// Sets every Real input to [`input_value`]`(k, i)`. A source has no inputs: its tunable
+    /// Real parameters get 0.1 + [`input_value`]`(k, i)` instead (positive, for those bounded by 0).
     pub fn drive(&self, k: usize) {
-        let (vrs, values): (Vec<u32>, Vec<f64>) =
-            self.fmu.real_inputs().iter().enumerate().map(|(i, v)| (v.vr, input_value(k, i))).unzip();
+        let inputs = self.fmu.real_inputs();
+        let (vrs, values): (Vec<u32>, Vec<f64>) = if inputs.is_empty() {
+            let tunable =
+                self.fmu.variables.iter().filter(|v| v.causality == "parameter" && v.variability == "tunable");
+            tunable.filter(|v| v.is_real()).enumerate().map(|(i, v)| (v.vr, 0.1 + input_value(k, i))).unzip()
+        } else {
+            inputs.iter().enumerate().map(|(i, v)| (v.vr, input_value(k, i))).unzip()
+        };
         self.ok(self.set_real(&vrs, &values), "fmi2SetReal(inputs)");
     }
 

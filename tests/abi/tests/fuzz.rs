@@ -855,10 +855,14 @@ impl Fuzzer {
             let inputs: Vec<_> = fmu.variables.iter().filter(|v| v.causality == "input" && v.is_real()).collect();
             let parameters: Vec<_> =
                 fmu.variables.iter().filter(|v| v.causality == "parameter" && v.is_real()).collect();
-            let careful = self.careful;
+            if inputs.is_empty() && parameters.is_empty() {
+                return;
+            }
+            // A source FMU has no inputs: its parameters are all there is to set.
+            let careful = self.careful && !inputs.is_empty();
             (0..*self.rng.pick(&[1, 1, 1, 2, 3]))
                 .map(|_| {
-                    if careful || self.rng.percent(65) || parameters.is_empty() {
+                    if !inputs.is_empty() && (careful || self.rng.percent(65) || parameters.is_empty()) {
                         *self.rng.pick(&inputs)
                     } else {
                         *self.rng.pick(&parameters)
