@@ -8,5 +8,12 @@
 pub mod arm2;
 pub mod sampled;
 pub mod single_link;
+pub mod table;
+
+// For the paths that `table!` and `sampled_controller!` expand to in the FMU crates.
+#[doc(hidden)]
+pub use fmu_framework as __fmu;
+#[doc(hidden)]
+pub use physics as __physics;
 
 pub use single_link::*;

@@ -85,6 +85,54 @@ impl<L: Law> Sampled<L> {
     }
 }
 
+/// The model of a per-law FMU: `$model` holds a [`Sampled`] law in `c`, and its [`Model`] impl
+/// (`fmu_framework::Model`) runs it; the FMU gives its own identifier (the crate's [lib] name,
+/// which `export_fmu!` checks), description and table.
+///
+/// ```ignore
+/// control_laws::sampled_controller!(NdcController, NonlinearDamping, "FlexibleJointNdcController",
+///     "Sampled-data nonlinear damping controller ...", crate::variables::VARIABLES);
+/// ```
+#[macro_export]
+macro_rules! sampled_controller {
+    ($model:ident, $law:ty, $name:literal, $description:literal, $table:path) => {
+        #[derive(Clone, Debug, Default)]
+        pub struct $model {
+            pub c: $crate::sampled::Sampled<$law>,
+        }
+
+        impl $crate::__fmu::Model for $model {
+            const NAME: &'static str = $name;
+            const DESCRIPTION: &'static str = $description;
+
+            fn variables() -> &'static [$crate::__fmu::Variable<Self>] {
+                &$table
+            }
+
+            fn initialize(&mut self, _experiment: &$crate::__fmu::Experiment) -> Result<(), $crate::__fmu::ModelError> {
+                self.c.initialize();
+                Ok(())
+            }
+
+            fn update_outputs(&mut self) {
+                self.c.update_outputs();
+            }
+
+            fn do_step(&mut self, _t: f64, h: f64) -> Result<(), $crate::__fmu::ModelError> {
+                self.c.do_step(h)
+            }
+
+            fn save_internal(&self, out: &mut Vec<f64>) {
+                self.c.save_internal(out);
+            }
+
+            fn restore_internal(&mut self, values: &[f64]) -> Result<(), $crate::__fmu::ModelError> {
+                self.c.restore_internal(values)
+            }
+        }
+    };
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
