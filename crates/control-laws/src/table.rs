@@ -195,3 +195,103 @@ macro_rules! table {
     };
     ($($rows:tt)*) => { $crate::table!(@rows [] $($rows)*) };
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::arm2::{Gains, Inputs};
+    use crate::single_link::{CascadePpi, Measurement, NonlinearDamping, SlidingMode};
+    use fmu_framework::variables::{check_table, Access};
+    use fmu_framework::Variable;
+    use physics::arm2::ArmParams;
+
+    /// A variable's name and, written by hand, the model field it should reach.
+    type Expected<M> = (&'static str, fn(&M) -> f64);
+
+    /// Sets row k to k + 1 through its accessor, for every row, and returns the model.
+    fn set_all<M>(mut m: M, table: &[Variable<M>]) -> M {
+        for (k, v) in table.iter().enumerate() {
+            let Access::Real { field, .. } = &v.access else { panic!("{} is not Real", v.name) };
+            (field.set)(&mut m, k as f64 + 1.0);
+            assert_eq!((field.get)(&m), k as f64 + 1.0, "{} reads back", v.name);
+        }
+        m
+    }
+
+    /// Each row reaches the model field its name says: `expected` lists, by hand, the field of
+    /// each name.
+    fn check_fields<M>(m: &M, table: &[Variable<M>], expected: &[Expected<M>]) {
+        check_table(table).unwrap();
+        assert_eq!(table.len(), expected.len());
+        for (k, (v, (name, read))) in table.iter().zip(expected).enumerate() {
+            assert_eq!(v.name, *name);
+            assert_eq!(read(m), k as f64 + 1.0, "{name} is stored in its own field");
+        }
+    }
+
+    #[derive(Default)]
+    struct SingleLink {
+        input: Measurement,
+        tau_m: f64,
+        tau_max: f64,
+        ndc: NonlinearDamping,
+        ppi: CascadePpi,
+        smc: SlidingMode,
+    }
+
+    #[rustfmt::skip]
+    static SINGLE_LINK: [Variable<SingleLink>; 23] = crate::table![
+        @inputs(input; "omega_ref", "omega_l"), @tau_m(tau_m; &[]), @tau_max(tau_max; "limit"),
+        @ndc(ndc), @ppi(ppi), @smc(smc),
+    ];
+
+    #[test]
+    fn single_link_groups_reach_the_fields_they_name() {
+        let m = set_all(SingleLink::default(), &SINGLE_LINK);
+        #[rustfmt::skip]
+        let expected: [Expected<SingleLink>; 23] = [
+            ("theta_ref", |m| m.input.theta_ref), ("omega_ref", |m| m.input.omega_ref),
+            ("theta_l", |m| m.input.theta_l), ("omega_l", |m| m.input.omega_l), ("omega_m", |m| m.input.omega_m),
+            ("tau_m", |m| m.tau_m), ("tau_max", |m| m.tau_max),
+            ("Kp", |m| m.ndc.kp), ("Ki", |m| m.ndc.ki), ("Kd", |m| m.ndc.kd), ("Kn", |m| m.ndc.kn), ("beta", |m| m.ndc.beta),
+            ("kpp", |m| m.ppi.kpp), ("kvp", |m| m.ppi.kvp), ("kvi", |m| m.ppi.kvi), ("kvff", |m| m.ppi.kvff),
+            ("kp_s", |m| m.smc.kp), ("kv_s", |m| m.smc.kv), ("gamma0", |m| m.smc.gamma[0]),
+            ("gamma1", |m| m.smc.gamma[1]), ("gamma2", |m| m.smc.gamma[2]), ("phi", |m| m.smc.phi), ("K2", |m| m.smc.k2),
+        ];
+        check_fields(&m, &SINGLE_LINK, &expected);
+    }
+
+    struct Arm2 {
+        input: Inputs,
+        tau_m: [f64; 2],
+        gains: Gains,
+        nominal: ArmParams,
+    }
+
+    #[rustfmt::skip]
+    static ARM2: [Variable<Arm2>; 32] = crate::table![
+        @arm2_io(input, tau_m; "ddq_ref1", "ddq_ref2"), @arm2_gains(gains), @arm2_nominal(nominal),
+    ];
+
+    #[test]
+    fn arm2_groups_reach_the_fields_they_name() {
+        let arm =
+            Arm2 { input: Inputs::default(), tau_m: [0.0; 2], gains: Gains::DEFAULT, nominal: ArmParams::DEFAULT };
+        let m = set_all(arm, &ARM2);
+        #[rustfmt::skip]
+        let expected: [Expected<Arm2>; 32] = [
+            ("q_ref1", |m| m.input.q_ref[0]), ("q_ref2", |m| m.input.q_ref[1]),
+            ("dq_ref1", |m| m.input.dq_ref[0]), ("dq_ref2", |m| m.input.dq_ref[1]),
+            ("ddq_ref1", |m| m.input.ddq_ref[0]), ("ddq_ref2", |m| m.input.ddq_ref[1]),
+            ("q1", |m| m.input.q[0]), ("q2", |m| m.input.q[1]), ("dq1", |m| m.input.dq[0]), ("dq2", |m| m.input.dq[1]),
+            ("dtheta1", |m| m.input.dtheta[0]), ("dtheta2", |m| m.input.dtheta[1]),
+            ("tau_m1", |m| m.tau_m[0]), ("tau_m2", |m| m.tau_m[1]),
+            ("kp", |m| m.gains.kp), ("kv", |m| m.gains.kv), ("gamma0", |m| m.gains.gamma[0]),
+            ("gamma1", |m| m.gains.gamma[1]), ("gamma2", |m| m.gains.gamma[2]), ("phi", |m| m.gains.phi), ("K2", |m| m.gains.k2),
+            ("m1_hat", |m| m.nominal.m[0]), ("m2_hat", |m| m.nominal.m[1]), ("l1_hat", |m| m.nominal.l[0]),
+            ("lc1_hat", |m| m.nominal.lc[0]), ("lc2_hat", |m| m.nominal.lc[1]), ("I1_hat", |m| m.nominal.i[0]),
+            ("I2_hat", |m| m.nominal.i[1]), ("J1_hat", |m| m.nominal.j[0]), ("J2_hat", |m| m.nominal.j[1]),
+            ("g_hat", |m| m.nominal.g), ("l2_hat", |m| m.nominal.l[1]),
+        ];
+        check_fields(&m, &ARM2, &expected);
+    }
+}
