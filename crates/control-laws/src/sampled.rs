@@ -89,7 +89,7 @@ impl<L: Law> Sampled<L> {
 /// (`fmu_framework::Model`) runs it; the FMU gives its own identifier (the crate's [lib] name,
 /// which `export_fmu!` checks), description and table.
 ///
-/// ```ignore
+/// ```text
 /// control_laws::sampled_controller!(NdcController, NonlinearDamping, "FlexibleJointNdcController",
 ///     "Sampled-data nonlinear damping controller ...", crate::variables::VARIABLES);
 /// ```
