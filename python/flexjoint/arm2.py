@@ -16,7 +16,8 @@ flagged ``diverged``: unstable gain sets are part of what the sliding-mode study
 
 The loop is cosim.GaussSeidel with the wiring cosim.ARM2, and the divergence test is its
 ``check`` on blocks of rows; as in master.ClosedLoop, ``engine="native"`` (the default) runs it in
-the Rust library of native.py and ``"python"`` in Python, with the same trajectories, stops and errors.
+the Rust library of native.py and ``"python"`` in Python, with the same trajectories, stops and errors,
+and ``fmi=3`` runs the FMI 3.0 edition of the FMUs (on the Python engine).
 """
 
 from __future__ import annotations
@@ -28,10 +29,10 @@ from pathlib import Path
 
 import numpy as np
 
-from .cosim import ARM2, PLANT, CosimLoop, GaussSeidel
-from .fmu import FmuError, Slave
-from .native import resolve_engine
-from .paths import ARM2_CONTROLLER_FMU, ARM2_FMU
+from .cosim import ARM2, PLANT, CosimLoop, GaussSeidel, open_loop
+from .fmu import FmuError
+from .native import FN_DO_STEP
+from .paths import ARM2_IDS
 
 HANGING = (-math.pi / 2, 0.0)
 
@@ -115,18 +116,20 @@ class Arm2Loop(CosimLoop):
     """An arm and a controller instance, created once and reused for many runs.
 
     ``engine``: ``"native"``, ``"python"`` or ``"auto"`` (see native.py); None: ``$FLEXJOINT_ENGINE``,
-    else ``"native"``; it can be changed between runs.
+    else ``"native"``; it can be changed between runs. ``fmi``: 2 or 3, as in master.ClosedLoop
+    (``fmi=3``: the Python engine).
     """
 
     def __init__(
         self,
-        arm_fmu: str | Path = ARM2_FMU,
-        controller_fmu: str | Path = ARM2_CONTROLLER_FMU,
+        arm_fmu: str | Path | None = None,
+        controller_fmu: str | Path | None = None,
         engine: str | None = None,
+        fmi: int | None = None,
     ):
-        engine = resolve_engine(engine)
-        self.arm = Slave(arm_fmu, "arm2")
-        self.controller = Slave(controller_fmu, "arm2_controller")
+        engine, self.arm, self.controller = open_loop(
+            ARM2_IDS, (arm_fmu, controller_fmu), ("arm2", "arm2_controller"), fmi, engine
+        )
         self.cosim = GaussSeidel(self.arm, self.controller, ARM2, engine=engine)
         span = self.cosim.layout.span
         self._q_ref, self._dq_ref, self._ddq_ref = (
@@ -178,7 +181,7 @@ class Arm2Loop(CosimLoop):
             run = self.cosim.run(signals, h, gains, check, check_every)
         except FmuError as error:
             failure = self.cosim.failure
-            if failure is None or failure.fmu != PLANT or failure.function != "fmi2DoStep":
+            if failure is None or failure.fmu != PLANT or failure.function != self.arm.LOOP_FUNCTIONS[FN_DO_STEP]:
                 raise
             # the arm's integrator gave up: a diverged run, not an error (its rows up to that point stand)
             last, reason = failure.point, f"the arm's integrator failed at t = {failure.time:.4f} s ({error})"

@@ -17,8 +17,9 @@ Designed to grow without changing the engine:
   the system's own connectors are ``reference``, plant → controller ``measured``, controller →
   plant ``command``; a connection whose two ends are named differently is a (source,
   destination) pair.
-- an FMI 3 edition of the FMUs plugs in behind ``Slave`` (see fmu.py); the native library is
-  FMI 2 only, so such slaves would run on the Python engine.
+- the FMI 3 edition of the FMUs plugs in behind ``Slave`` (``Slave3``, fmu.py); the native
+  library is FMI 2 only, so with an FMI 3 slave the loop runs on the Python engine
+  (``engine="native"`` is refused, ``"auto"`` and the default choose ``"python"``).
 """
 
 from __future__ import annotations
@@ -26,12 +27,14 @@ from __future__ import annotations
 import ctypes
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Self
 
 import numpy as np
 
-from .fmu import Slave
+from .fmu import SLAVE_CLASSES, Slave, archive_fmi, default_fmi
 from .native import FMU_ERROR, FUNCTIONS, STOPPED, NativeLoop, resolve_engine
+from .paths import fmu_file
 
 # A connection: (source variable, destination variable); a plain name is the same on both sides.
 Connection = tuple[str, str]
@@ -168,7 +171,8 @@ class GaussSeidel:
     ``configure`` fixes what can only change before initialization and stores both FMU states at
     t = 0; each ``run`` restores them (``reuse="state"``) or, with ``reuse="reset"``, resets and
     re-initializes, then sets the tunable gains. ``engine``: ``"native"``, ``"python"`` or
-    ``"auto"`` (native.py); None: ``$FLEXJOINT_ENGINE``, else ``"native"``; it can be changed between runs.
+    ``"auto"`` (native.py); None: ``$FLEXJOINT_ENGINE``, else ``"native"`` (``"python"`` with an FMI 3
+    slave, which the native library cannot drive); it can be changed between runs.
     """
 
     def __init__(
@@ -178,6 +182,7 @@ class GaussSeidel:
             raise ValueError("reuse must be 'state' or 'reset'")
         self.plant, self.controller = plant, controller
         self.slaves = (plant, controller)
+        self.fmi = max(slave.fmi for slave in self.slaves)  # the native engine needs every slave FMI 2
         self.wiring = wiring
         self.layout = wiring.layout()
         self.reuse = reuse
@@ -197,7 +202,7 @@ class GaussSeidel:
 
     @engine.setter
     def engine(self, engine: str | None) -> None:
-        self._engine = resolve_engine(engine)
+        self._engine = resolve_engine(engine, self.fmi)
 
     # ---- life cycle -------------------------------------------------------------------------
 
@@ -215,7 +220,7 @@ class GaussSeidel:
         self._states = (self.plant.get_state(), self.controller.get_state())
 
     def reinitialize(self) -> None:
-        """fmi2Reset (after the first time) and the initialization ``configure`` asked for."""
+        """fmi2Reset/fmi3Reset (after the first time) and the initialization ``configure`` asked for."""
         plant, controller, tolerance = self._fixed
         if self._initialized:
             self.plant.reset()
@@ -282,13 +287,18 @@ class GaussSeidel:
         raise AssertionError(f"status {status} raised no FmuError")  # pragma: no cover
 
     def _loop(self, rows: np.ndarray, times: list, n: int, h: float, check: Check | None, every: int):
-        """The Python engine: the FMUs' C functions called with raw addresses into ``rows``.
+        """The Python engine: the FMUs' C functions called with raw addresses into ``rows``
+        (``Slave.loop_functions``: fmi2GetReal/fmi2SetReal/fmi2DoStep or their FMI 3 counterparts).
 
         Returns (the last complete row, whether the check stopped the run there).
         """
         plant, ctrl = self.plant, self.controller
-        p_get, p_set, p_step = (plant.raw(f) for f in FUNCTIONS)
-        c_get, c_set, c_step = (ctrl.raw(f) for f in FUNCTIONS)
+        p_get, p_set, p_step = plant.loop_functions()
+        c_get, c_set, c_step = ctrl.loop_functions()
+        (p_get_name, p_set_name, p_step_name), (c_get_name, c_set_name, c_step_name) = (
+            plant.LOOP_FUNCTIONS,
+            ctrl.LOOP_FUNCTIONS,
+        )
         pc, cc = plant.component, ctrl.component
         (p_out, c_in, c_out, p_in) = (ctypes.addressof(v) for v in self._vrs)
         (n_p_out, n_c_in, n_c_out, n_p_in) = (len(op.names) for op in self.layout.ops)
@@ -299,11 +309,11 @@ class GaussSeidel:
         for k in range(n + 1):
             row = base + k * stride
             if (status := p_get(pc, p_out, n_p_out, row + o_p_out)) > 1:
-                self._failed(rows, PLANT, "fmi2GetReal", status, k, times[k])
+                self._failed(rows, PLANT, p_get_name, status, k, times[k])
             if (status := c_set(cc, c_in, n_c_in, row + o_c_in)) > 1:
-                self._failed(rows, CONTROLLER, "fmi2SetReal", status, k, times[k])
+                self._failed(rows, CONTROLLER, c_set_name, status, k, times[k])
             if (status := c_get(cc, c_out, n_c_out, row + o_c_out)) > 1:
-                self._failed(rows, CONTROLLER, "fmi2GetReal", status, k, times[k])
+                self._failed(rows, CONTROLLER, c_get_name, status, k, times[k])
             if every and (k == n or k - k0 + 1 >= every):
                 if check(rows[k0 : k + 1], k0):
                     return k, True
@@ -311,12 +321,12 @@ class GaussSeidel:
             if k == n:
                 break
             if (status := p_set(pc, p_in, n_p_in, row + o_p_in)) > 1:
-                self._failed(rows, PLANT, "fmi2SetReal", status, k, times[k])
+                self._failed(rows, PLANT, p_set_name, status, k, times[k])
             tk = times[k]
             if (status := p_step(pc, tk, h, 1)) > 1:
-                self._failed(rows, PLANT, "fmi2DoStep", status, k, tk)
+                self._failed(rows, PLANT, p_step_name, status, k, tk)
             if (status := c_step(cc, tk, h, 1)) > 1:
-                self._failed(rows, CONTROLLER, "fmi2DoStep", status, k, tk)
+                self._failed(rows, CONTROLLER, c_step_name, status, k, tk)
         return n, False
 
     def native_loop(self) -> NativeLoop:
@@ -341,11 +351,43 @@ class GaussSeidel:
         return result.point, result.outcome == STOPPED
 
 
+def open_loop(
+    identifiers: tuple[str, str],
+    files: tuple,
+    names: tuple[str, str],
+    fmi: int | None,
+    engine: str | None,
+) -> tuple[str, Slave, Slave]:
+    """The engine and the plant and controller Slaves of a loop, the engine checked before any FMU is loaded.
+
+    ``files``: the two archives; None takes the model identifier's archive in dist/ of edition
+    ``fmi`` (None: ``$FLEXJOINT_FMI``, else 2). A given file must be of edition ``fmi`` if that is
+    given; ``fmi=None`` takes it as it is (a Slave or a Slave3, native.resolve_engine choosing the loop).
+    """
+    default = default_fmi() if fmi is None else fmi
+    paths = tuple(fmu_file(i, default) if f is None else Path(f) for i, f in zip(identifiers, files, strict=True))
+    editions = tuple(archive_fmi(p) for p in paths)
+    for path, edition in zip(paths, editions, strict=True):
+        if fmi is not None and edition != fmi:
+            raise ValueError(f"{path} is an FMI {edition} archive, and fmi={fmi} was asked for")
+        if edition not in SLAVE_CLASSES:
+            raise ValueError(f"{path}: FMI {edition} is not supported (FMI 2 or 3)")
+    engine = resolve_engine(engine, max(editions))
+    plant, controller = (SLAVE_CLASSES[e](p, n) for p, n, e in zip(paths, names, editions, strict=True))
+    return engine, plant, controller
+
+
 class CosimLoop:
     """The part of master.ClosedLoop and arm2.Arm2Loop that only forwards to the GaussSeidel they
-    own (``self.cosim``): the engine (it can be changed between runs), the number of runs, closing."""
+    own (``self.cosim``): the engine (it can be changed between runs), the FMI edition, the number
+    of runs, closing."""
 
     cosim: GaussSeidel
+
+    @property
+    def fmi(self) -> int:
+        """2 or 3: the FMI edition of the loop's FMUs (the higher one, were they mixed)."""
+        return self.cosim.fmi
 
     @property
     def engine(self) -> str:

@@ -7,6 +7,8 @@ plant, then step both FMUs from t_k to t_k + h. The plant holds τ_m over the st
 The loop itself is cosim.GaussSeidel with the wiring cosim.SINGLE_LINK; this module gives it the
 single link's reference signals and trajectory. Two engines run it, to the bit alike:
 ``"native"`` (the default, native.py) and ``"python"`` (the reference the tests compare against).
+Either FMI edition of the FMUs runs it (``fmi=2``: dist/*.fmu, ``fmi=3``: dist/fmi3/*.fmu), with the
+same numbers; the native engine drives FMI 2 only, so ``fmi=3`` runs on the Python engine.
 """
 
 from __future__ import annotations
@@ -16,10 +18,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .cosim import SINGLE_LINK, CosimLoop, GaussSeidel
-from .fmu import Slave
-from .native import resolve_engine
-from .paths import CONTROLLER_FMU, PLANT_FMU
+from .cosim import SINGLE_LINK, CosimLoop, GaussSeidel, open_loop
+from .paths import SINGLE_LINK_IDS
 
 
 @dataclass
@@ -56,20 +56,25 @@ class ClosedLoop(CosimLoop):
 
     ``engine``: ``"native"``, ``"python"`` or ``"auto"`` (see native.py); None: ``$FLEXJOINT_ENGINE``,
     else ``"native"``. It can be changed between runs (``loop.engine = "python"``).
+
+    ``fmi``: 2 or 3, the edition of the FMUs (None: ``$FLEXJOINT_FMI``, else 2) loaded from dist/ when
+    no archive is given (cosim.open_loop). With ``fmi=3`` the loop runs on the Python engine:
+    ``engine="native"`` raises NativeEngineUnsupported, ``"auto"`` and the default choose ``"python"``.
     """
 
     def __init__(
         self,
-        plant_fmu: str | Path = PLANT_FMU,
-        controller_fmu: str | Path = CONTROLLER_FMU,
+        plant_fmu: str | Path | None = None,
+        controller_fmu: str | Path | None = None,
         reuse: str = "state",
         engine: str | None = None,
+        fmi: int | None = None,
     ):
         if reuse not in ("state", "reset"):
             raise ValueError("reuse must be 'state' or 'reset'")
-        engine = resolve_engine(engine)  # checked (and the library loaded) before any FMU is
-        self.plant = Slave(plant_fmu, "plant")
-        self.controller = Slave(controller_fmu, "controller")
+        engine, self.plant, self.controller = open_loop(
+            SINGLE_LINK_IDS, (plant_fmu, controller_fmu), ("plant", "controller"), fmi, engine
+        )
         self.cosim = GaussSeidel(self.plant, self.controller, SINGLE_LINK, engine=engine, reuse=reuse)
 
     @property
@@ -91,7 +96,7 @@ class ClosedLoop(CosimLoop):
     def simulate(self, reference, horizon: float, h: float = 1e-3, gains: dict | None = None) -> Trajectory:
         """Runs the closed loop over [0, horizon] with communication step h.
 
-        Any status above fmi2Warning becomes an FmuError carrying that FMU's log; ``failed_at``
+        Any status above Warning becomes an FmuError carrying that FMU's log; ``failed_at``
         keeps the time of the communication point where it happened.
         """
         n = int(round(horizon / h))

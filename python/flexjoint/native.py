@@ -12,6 +12,10 @@ the masters use is their ``engine`` argument, by default ``$FLEXJOINT_ENGINE`` o
 - ``"native"``: this library; if it is missing, NativeLibraryMissing says so and how to build it;
 - ``"python"``: the Python loop of cosim.GaussSeidel (the reference the tests compare against);
 - ``"auto"``: native if the library is there, else the Python loop with a warning.
+
+The library calls fmi2 functions only. With the FMI 3.0 edition of the FMUs (``fmi=3``: fmu.Slave3)
+``"native"`` is refused (NativeEngineUnsupported), and ``"auto"`` and the default (no engine asked
+for, ``$FLEXJOINT_ENGINE`` unset) choose the Python loop, without a warning: it is the only one.
 """
 
 from __future__ import annotations
@@ -58,6 +62,10 @@ _NO_CHECK = _CHECK()  # NULL
 
 class NativeLibraryMissing(OSError):
     """The native loop was asked for, and dist/libcosim_loop.so is not there (or does not load)."""
+
+
+class NativeEngineUnsupported(ValueError):
+    """The native loop was asked for FMUs of an FMI edition it does not drive (it calls fmi2 functions)."""
 
 
 class WiringRefused(ValueError):
@@ -167,17 +175,27 @@ def library() -> ctypes.CDLL:
     return lib
 
 
-def default_engine() -> str:
-    return os.environ.get("FLEXJOINT_ENGINE", "") or "native"
+def default_engine(fmi: int = 2) -> str:
+    """``$FLEXJOINT_ENGINE``, else native for FMI 2 FMUs and python for FMI 3 ones."""
+    return os.environ.get("FLEXJOINT_ENGINE", "") or ("native" if fmi == 2 else "python")
 
 
-def resolve_engine(engine: str | None) -> str:
-    """'native' or 'python' for the engine asked for (None: the default)."""
-    engine = engine or default_engine()
+def resolve_engine(engine: str | None, fmi: int = 2) -> str:
+    """'native' or 'python' for the engine asked for (None: the default) and FMUs of FMI edition ``fmi``."""
+    if fmi not in (2, 3):
+        raise ValueError(f"fmi must be 2 or 3, not {fmi!r}")
+    engine = engine or default_engine(fmi)
     if engine not in ENGINES:
         raise ValueError(f"engine must be one of {ENGINES}, not {engine!r}")
     if engine == "python":
         return engine
+    if fmi != 2:
+        if engine == "native":
+            raise NativeEngineUnsupported(
+                f"the native co-simulation loop ({LIBRARY_NAME}) drives FMI 2 functions only: the FMI {fmi} "
+                "edition runs on the Python loop: engine='python' or 'auto' (--engine python, FLEXJOINT_ENGINE=python)"
+            )
+        return "python"  # "auto": the only loop there is for these FMUs
     try:
         library()
     except NativeLibraryMissing as error:
@@ -212,6 +230,11 @@ class NativeLoop:
     def __init__(
         self, slaves: Sequence[Slave], ops: Sequence[tuple[str, int, Sequence[str], int]], row_ops: int, row_len: int
     ):
+        editions = sorted({slave.fmi for slave in slaves} - {2})
+        if editions:
+            raise NativeEngineUnsupported(
+                f"the native co-simulation loop drives FMI 2 functions only, not FMI {editions[0]}: use engine='python'"
+            )
         self.lib = library()
         self.slaves = tuple(slaves)
         self._keep = []  # the ctypes arrays the structs point into
