@@ -10,7 +10,9 @@
     python -m flexjoint robust    {evaluate,tune,run,bench} ...   (robust/cli.py)
 
 FLEXJOINT_QUICK=1 makes `reproduce` use the reduced settings of --quick. --engine (or
-FLEXJOINT_ENGINE) chooses the co-simulation loop: native (default), python or auto.
+FLEXJOINT_ENGINE) chooses the co-simulation loop: native (default), python or auto. --fmi 3 (or
+FLEXJOINT_FMI=3; simulate, tune, stability) runs the loop on the FMI 3.0 edition of the FMUs
+(dist/fmi3/) through the Python loop, the native one driving FMI 2 only.
 """
 
 from __future__ import annotations
@@ -115,6 +117,9 @@ def cmd_simulate_ssp(a) -> int:
 
 def cmd_simulate(a) -> int:
     if a.ssp is not None:
+        if a.fmi is not None:
+            print("error: --fmi chooses dist/ archives; an SSP package brings its own FMUs", file=sys.stderr)
+            return 2
         return cmd_simulate_ssp(a)
     from .reproduce import evaluate
 
@@ -235,6 +240,7 @@ def parser() -> argparse.ArgumentParser:
     g.add_argument("--step", dest="h_given", type=float, help="communication step (default: the set's)")
     g.add_argument("--out", default="results/ssp", help="directory of the CSV and PNG (default results/ssp)")
     _engine_option(s)
+    _fmi_option(s)
     s.set_defaults(func=cmd_simulate)
 
     t = sub.add_parser("tune", help="Nelder-Mead on the SSE for one controller and experiment")
@@ -249,6 +255,7 @@ def parser() -> argparse.ArgumentParser:
     t.add_argument("--json", help="write the result and the cost history here")
     t.add_argument("--quiet", action="store_true", help="no progress lines")
     _engine_option(t)
+    _fmi_option(t)
     t.set_defaults(func=cmd_tune)
 
     a = sub.add_parser("stability", help="eigenvalues, Routh conditions, sampled loop and long run of a gain set")
@@ -256,6 +263,7 @@ def parser() -> argparse.ArgumentParser:
     _experiment_options(a)
     a.add_argument("--long-factor", type=float, default=10.0, help="long run = factor × horizon (0: skip)")
     _engine_option(a)
+    _fmi_option(a)
     a.set_defaults(func=cmd_stability)
 
     b = sub.add_parser(
@@ -313,10 +321,22 @@ def _engine_option(p: argparse.ArgumentParser) -> None:
     )
 
 
+def _fmi_option(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--fmi",
+        type=int,
+        choices=(2, 3),
+        help="FMI edition of the FMUs: 2 (dist/*.fmu) or 3 (dist/fmi3/*.fmu, Python loop only); "
+        "default: $FLEXJOINT_FMI, else 2. The stability analysis linearises the FMI 2 plant either way",
+    )
+
+
 def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
     if getattr(args, "engine", None):
         os.environ["FLEXJOINT_ENGINE"] = args.engine  # also for the reproduction's worker processes
+    if getattr(args, "fmi", None):
+        os.environ["FLEXJOINT_FMI"] = str(args.fmi)  # read where the process's loop is made (experiments.py)
     if getattr(args, "long_factor", None) == 0:
         args.long_factor = None
     try:
