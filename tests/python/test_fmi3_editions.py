@@ -137,7 +137,16 @@ def enumerations(md):
     return [v for v in md.modelVariables if v.type == "Enumeration"]
 
 
-@pytest.mark.parametrize("identifier", controllers())
+def with_enumerations():
+    """The FMUs that declare an enumeration (the combined controllers; a per-law controller has none)."""
+    return [i for i in IDENTIFIERS if enumerations(read_model_description(str(fmi3_path(i))))]
+
+
+def test_enumerations_are_tested_on_the_combined_controllers():
+    assert {"FlexibleJointController", "FlexibleJointArm2Controller"} <= set(with_enumerations())
+
+
+@pytest.mark.parametrize("identifier", with_enumerations())
 def test_enumeration_items_through_set_int64_select_the_same_modes_as_fmi2(identifier, tmp_path):
     md = read_model_description(str(fmi3_path(identifier)))
     assert enumerations(md), f"{identifier} has no enumeration"
