@@ -14,12 +14,12 @@ from test_fmi3_editions import DIST, fmi3_path
 IDENTIFIER = {"plant": "FlexibleJointPlant", "arm": "FlexibleJointArm2"}
 
 
-def cvode(path, values):
+def cvode(path, values, rtol=1e-10):
     return fmpy.simulate_fmu(
         str(path),
         fmi_type="ModelExchange",
         solver="CVode",
-        relative_tolerance=1e-10,
+        relative_tolerance=rtol,
         stop_time=me_cases.T_END,
         output_interval=1e-3,
         start_values=values,
@@ -37,3 +37,16 @@ def test_fmi3_cvode_model_exchange_matches_the_reference_and_fmi2(which, case, v
     report(f"FMI 3 {which} {case}: CVODE ME vs reference {err_ref:.2e} rad, vs FMI 2 CVODE {err_two:.1e}")
     assert err_ref <= me_cases.CVODE_TOL[which]
     assert err_two == 0.0, "the same derivatives give CVODE the same run"
+
+
+ARM_CASES = [c for c in me_cases.CASES if c[0] == "arm"]
+
+
+@pytest.mark.parametrize("which, case, values", ARM_CASES, ids=[c[1] for c in ARM_CASES])
+def test_fmi3_arm_through_cvode_is_within_1e_6_rad_at_a_tight_tolerance(which, case, values, report):
+    """At rtol 1e-10 CVODE's own error on the stiff arm reaches 1.9e-6 rad (test_model_exchange.py
+    shows it shrinks with the tolerance); at rtol 1e-12 the FMI 3 edition is within 1e-6 rad."""
+    three = cvode(fmi3_path(IDENTIFIER[which]), values, rtol=1e-12)
+    err = me_cases.angle_error(me_cases.states_of(three, which), me_cases.reference(which, values), which)
+    report(f"FMI 3 arm {case}: CVODE ME at rtol 1e-12 vs reference {err:.2e} rad")
+    assert err <= 1e-6
