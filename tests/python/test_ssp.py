@@ -9,6 +9,8 @@ from __future__ import annotations
 import io
 import json
 import math
+import subprocess
+import sys
 import zipfile
 from pathlib import Path
 
@@ -124,13 +126,11 @@ def test_the_default_set_is_paper1_table2_ppi_and_reproduces_sse_29_62(report):
     assert round(sse, 2) == 29.62
 
 
-def test_every_tuned_set_reproduces_its_sse_from_the_summary(report):
-    if not SUMMARY.is_file():
-        pytest.skip("results/summary.json is written by the main command (python -m flexjoint); no tuned sets yet")
-    rows = {r["id"]: r for r in json.loads(SUMMARY.read_text())}
+def _check_tuned_sets(summary: Path, packages: Path, report) -> None:
+    rows = {r["id"]: r for r in json.loads(summary.read_text())}
     checked = 0
     for name in ("FlexibleJointAxis", "FlexibleJointAxisNDC"):
-        pkg = read_package(_path(name))
+        pkg = read_package(packages / f"{name}.ssp")
         for set_name, description in pkg.descriptions.items():
             if not set_name.startswith("tuned-"):
                 continue
@@ -138,11 +138,31 @@ def test_every_tuned_set_reproduces_its_sse_from_the_summary(report):
             r = simulate(pkg, set_name)
             e = r["reference.theta_ref"] - r["plant.theta_l"]
             sse = float(np.sum(e[1:] ** 2))
-            report(f"{name} {set_name}: SSE {sse:.10g} (summary {rows[row_id]['sse']:.10g})")
+            report(f"{packages.name}/{name} {set_name}: SSE {sse:.10g} (summary {rows[row_id]['sse']:.10g})")
             assert abs(sse - rows[row_id]["sse"]) <= 1e-9 * rows[row_id]["sse"]
             assert rows[row_id]["stable"]
             checked += 1
     assert checked == 4, "tuned step and sine sets of both paper-1 laws"
+
+
+def test_every_tuned_set_reproduces_its_sse_from_the_summary(tmp_path, report):
+    """The main command's path on a fresh checkout: a (quick) reproduction writes summary.json,
+    the packages are written with its tuned sets, and each set gives its SSE again through the
+    SSD master. Also dist/ssp's own tuned sets when the main command has run here."""
+    from flexjoint.ssp.write import build_all
+
+    done = subprocess.run(
+        [sys.executable, "-m", "flexjoint", "reproduce", "--quick", "--quiet", "--out", str(tmp_path / "results")],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    assert done.returncode == 0, done.stderr
+    summary = tmp_path / "results" / "summary.json"
+    build_all(DIST_DIR, tmp_path / "ssp", summary)
+    _check_tuned_sets(summary, tmp_path / "ssp", report)
+    if SUMMARY.is_file():
+        _check_tuned_sets(SUMMARY, SSP_DIR, report)
 
 
 @pytest.mark.parametrize(
