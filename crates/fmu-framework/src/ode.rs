@@ -14,7 +14,8 @@ use crate::model::{Experiment, Model, ModelError};
 /// It is written once, here, and the framework derives the rest: Co-Simulation integrates it
 /// to exactly each communication point with DOP853 ([`step`]), and its FMU state carries the
 /// integrator's memory ([`save_internal`], [`restore_internal`]); the model's `impl Model`
-/// forwards to these helpers. `derivatives` is a pure function of the arguments and the model,
+/// forwards to these helpers
+/// ([`ode_model_methods!`](crate::ode_model_methods)). `derivatives` is a pure function of the arguments and the model,
 /// callable without stepping, so Model Exchange serves it as it is: fmi2SetContinuousStates is
 /// `set_state`, fmi2GetDerivatives is `derivatives` at the instance's time and state, and
 /// fmi2GetDirectionalDerivative is [`Ode::derivatives_direction`] and
@@ -97,6 +98,26 @@ pub fn save_internal<M: Ode<N>, const N: usize>(model: &M, out: &mut Vec<f64>) {
 pub fn restore_internal<M: Ode<N>, const N: usize>(model: &mut M, values: &[f64]) -> Result<(), ModelError> {
     *model.solver_mut() = Solver::restore(values)?;
     Ok(())
+}
+
+/// The three [`Model`] methods every ODE model forwards to this module ([`step`],
+/// [`save_internal`], [`restore_internal`]), written once: invoke it inside the model's
+/// `impl Model` block. `N` is inferred from the model's single `Ode<N>` impl.
+#[macro_export]
+macro_rules! ode_model_methods {
+    () => {
+        fn do_step(&mut self, t: f64, h: f64) -> ::core::result::Result<(), $crate::ModelError> {
+            $crate::ode::step(self, t, h)
+        }
+
+        fn save_internal(&self, out: &mut ::std::vec::Vec<f64>) {
+            $crate::ode::save_internal(self, out);
+        }
+
+        fn restore_internal(&mut self, values: &[f64]) -> ::core::result::Result<(), $crate::ModelError> {
+            $crate::ode::restore_internal(self, values)
+        }
+    };
 }
 
 /// Accuracy asked of [`Dop853::integrate`]: per component, the local error is kept below

@@ -53,17 +53,7 @@ impl Model for Plant {
         self.dx = Ode::derivatives(self, 0.0, &self.x);
     }
 
-    fn do_step(&mut self, t: f64, h: f64) -> Result<(), ModelError> {
-        ode::step(self, t, h)
-    }
-
-    fn save_internal(&self, out: &mut Vec<f64>) {
-        ode::save_internal(self, out);
-    }
-
-    fn restore_internal(&mut self, values: &[f64]) -> Result<(), ModelError> {
-        ode::restore_internal(self, values)
-    }
+    fmu_framework::ode_model_methods!();
 }
 
 impl Ode<4> for Plant {
