@@ -118,6 +118,14 @@ pub const fn mask(phases: &[Phase]) -> u8 {
     m
 }
 
+/// Every phase: calls the standard allows at any time (FMI 2 and FMI 3 alike).
+pub const EVERY: u8 = mask(&Phase::ALL);
+/// The phases in which a Co-Simulation instance's variables may be read.
+pub const CS_READABLE: u8 = mask(&[Phase::InitializationMode, Phase::StepComplete, Phase::Terminated, Phase::Error]);
+/// The phases in which a Model Exchange instance's variables may be read.
+pub const ME_READABLE: u8 =
+    mask(&[Phase::InitializationMode, Phase::EventMode, Phase::ContinuousTimeMode, Phase::Terminated, Phase::Error]);
+
 /// A version's table of the functions that take an instance: when each is legal, and what a
 /// refusal does. [`Instance::check_phase`](crate::instance::Instance::check_phase) asks it.
 pub trait Rules: Copy {

@@ -8,7 +8,7 @@
 //! is reached only by a Co-Simulation instance, EventMode and ContinuousTimeMode only by a
 //! Model Exchange one.
 
-use crate::state_machine::{mask, Rules};
+use crate::state_machine::{mask, Rules, CS_READABLE, EVERY, ME_READABLE};
 pub use crate::state_machine::{Interface, Phase};
 
 /// An FMI function that takes an instance.
@@ -48,10 +48,6 @@ pub enum Call {
 
 use Interface::*;
 use Phase::*;
-
-const EVERY: u8 = mask(&Phase::ALL);
-const CS_READABLE: u8 = mask(&[InitializationMode, StepComplete, Terminated, Error]);
-const ME_READABLE: u8 = mask(&[InitializationMode, EventMode, ContinuousTimeMode, Terminated, Error]);
 
 impl Call {
     /// The phases in which the standard allows this call for an instance of `interface`; 0 for

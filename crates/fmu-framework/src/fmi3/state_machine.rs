@@ -8,7 +8,7 @@
 //! Update Mode (no intermediate update) and Step Discarded (a failed step is an error); Clock
 //! Activation Mode belongs to Scheduled Execution, which is not offered.
 
-use crate::state_machine::{mask, Rules};
+use crate::state_machine::{mask, Rules, CS_READABLE, EVERY, ME_READABLE};
 pub use crate::state_machine::{Interface, Phase};
 
 /// An FMI 3.0 function that takes an instance.
@@ -54,10 +54,6 @@ pub enum Call {
 
 use Interface::*;
 use Phase::*;
-
-const EVERY: u8 = mask(&Phase::ALL);
-const CS_READABLE: u8 = mask(&[InitializationMode, StepComplete, Terminated, Error]);
-const ME_READABLE: u8 = mask(&[InitializationMode, EventMode, ContinuousTimeMode, Terminated, Error]);
 
 impl Call {
     /// The phases in which the standard allows this call for an instance of `interface`; 0 for
