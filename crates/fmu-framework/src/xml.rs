@@ -112,6 +112,27 @@ impl Xml {
     }
 }
 
+/// Appends the attributes of a real variable's element (FMI 2 `<Real>`, FMI 3 `<Float64>`),
+/// which both editions name and order alike: each only when it is given.
+pub fn real_attributes<'a>(
+    a: &mut Vec<(&'a str, &'a str)>,
+    quantity: Option<&'static Quantity>,
+    start: Option<&'a str>,
+    min: Option<&'a str>,
+    max: Option<&'a str>,
+    derivative: Option<&'a str>,
+) {
+    if let Some(q) = quantity {
+        a.push(("declaredType", q.name));
+        a.push(("unit", q.unit.name));
+    }
+    for (name, value) in [("start", start), ("min", min), ("max", max), ("derivative", derivative)] {
+        if let Some(value) = value {
+            a.push((name, value));
+        }
+    }
+}
+
 /// The units and types a table uses, each once, in order of first use.
 pub fn used<M>(table: &[Variable<M>]) -> (Vec<&'static Unit>, Vec<&'static Quantity>, Vec<&'static EnumType>) {
     let (mut units, mut quantities, mut enums) = (Vec::new(), Vec::<&'static Quantity>::new(), Vec::new());

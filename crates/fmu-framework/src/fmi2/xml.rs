@@ -5,7 +5,7 @@ use quick_xml::events::Event;
 use crate::model::Model;
 use crate::variables::{check_table, Access, Causality, Initial, Variable};
 pub use crate::xml::GENERATION_TOOL;
-use crate::xml::{causality, check_committed_file, fingerprint, num, used, variability, Xml};
+use crate::xml::{causality, check_committed_file, fingerprint, num, real_attributes, used, variability, Xml};
 
 fn render<M: Model>(guid: &str) -> String {
     let table = M::variables();
@@ -116,22 +116,8 @@ fn render<M: Model>(guid: &str) -> String {
             Access::Real { quantity, start, range, .. } => {
                 let (start, min, max) = (num(*start), range.min.map(num), range.max.map(num));
                 let mut a: Vec<(&str, &str)> = Vec::new();
-                if let Some(q) = quantity {
-                    a.push(("declaredType", q.name));
-                    a.push(("unit", q.unit.name));
-                }
-                if v.has_start() {
-                    a.push(("start", &start));
-                }
-                if let Some(m) = &min {
-                    a.push(("min", m));
-                }
-                if let Some(m) = &max {
-                    a.push(("max", m));
-                }
-                if let Some(d) = &derivative {
-                    a.push(("derivative", d));
-                }
+                let start = v.has_start().then_some(start.as_str());
+                real_attributes(&mut a, *quantity, start, min.as_deref(), max.as_deref(), derivative.as_deref());
                 x.empty("Real", &a);
             }
             Access::Enumeration { ty, start, .. } => {

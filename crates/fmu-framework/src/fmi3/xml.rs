@@ -5,7 +5,9 @@
 
 use crate::model::Model;
 use crate::variables::{check_table, Access, Causality, Initial, Variable};
-use crate::xml::{causality, check_committed_file, fingerprint, num, used, variability, Xml, GENERATION_TOOL};
+use crate::xml::{
+    causality, check_committed_file, fingerprint, num, real_attributes, used, variability, Xml, GENERATION_TOOL,
+};
 
 /// The value reference of the independent variable `time`: one past the table's largest, so
 /// that it collides with none (FMI 3.0 value references are unique across all types).
@@ -137,22 +139,8 @@ fn render<M: Model>(token: &str) -> String {
         match &v.access {
             Access::Real { quantity, start, range, .. } => {
                 let (start, min, max) = (num(*start), range.min.map(num), range.max.map(num));
-                if let Some(q) = quantity {
-                    a.push(("declaredType", q.name));
-                    a.push(("unit", q.unit.name));
-                }
-                if v.has_start() {
-                    a.push(("start", &start));
-                }
-                if let Some(m) = &min {
-                    a.push(("min", m));
-                }
-                if let Some(m) = &max {
-                    a.push(("max", m));
-                }
-                if let Some(d) = &derivative {
-                    a.push(("derivative", d));
-                }
+                let start = v.has_start().then_some(start.as_str());
+                real_attributes(&mut a, *quantity, start, min.as_deref(), max.as_deref(), derivative.as_deref());
                 x.empty("Float64", &a);
             }
             Access::Enumeration { ty, start, .. } => {
