@@ -7,7 +7,7 @@ use quick_xml::Writer;
 
 use crate::logging::Category;
 use crate::model::DefaultExperiment;
-use crate::variables::{Access, Causality, EnumType, Quantity, Unit, Variability, Variable};
+use crate::variables::{Access, Causality, EnumType, Initial, Quantity, Unit, Variability, Variable};
 
 /// The generationTool attribute.
 pub const GENERATION_TOOL: &str = concat!("fmu-framework ", env!("CARGO_PKG_VERSION"), " (Rust)");
@@ -110,6 +110,25 @@ impl Xml {
     pub fn close(&mut self, name: &str) {
         self.w.write_event(Event::End(BytesEnd::new(name))).expect("writing to a Vec cannot fail");
     }
+}
+
+/// The attributes every variable's element starts with, alike in FMI 2 `<ScalarVariable>` and
+/// FMI 3 `<Float64>`/`<Enumeration>`: name, value reference (`vr`, its decimal text),
+/// description, causality, variability and, where the table gives one, initial.
+pub fn variable_attributes<'a, M>(v: &'a Variable<M>, vr: &'a str) -> Vec<(&'a str, &'a str)> {
+    let mut a = vec![
+        ("name", v.name),
+        ("valueReference", vr),
+        ("description", v.description),
+        ("causality", causality(v.causality)),
+        ("variability", variability(v.variability)),
+    ];
+    match v.initial() {
+        Some(Initial::Exact) => a.push(("initial", "exact")),
+        Some(Initial::Calculated) => a.push(("initial", "calculated")),
+        None => {}
+    }
+    a
 }
 
 /// Appends the attributes of a real variable's element (FMI 2 `<Real>`, FMI 3 `<Float64>`),

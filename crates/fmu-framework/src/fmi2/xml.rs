@@ -5,7 +5,7 @@ use quick_xml::events::Event;
 use crate::model::Model;
 use crate::variables::{check_table, Access, Causality, Initial, Variable};
 pub use crate::xml::GENERATION_TOOL;
-use crate::xml::{causality, check_committed_file, fingerprint, num, real_attributes, used, variability, Xml};
+use crate::xml::{check_committed_file, fingerprint, num, real_attributes, used, variable_attributes, Xml};
 
 fn render<M: Model>(guid: &str) -> String {
     let table = M::variables();
@@ -97,18 +97,7 @@ fn render<M: Model>(guid: &str) -> String {
     x.open("ModelVariables", &[]);
     for (i, v) in table.iter().enumerate() {
         let vr = v.vr.to_string();
-        let mut attrs = vec![
-            ("name", v.name),
-            ("valueReference", vr.as_str()),
-            ("description", v.description),
-            ("causality", causality(v.causality)),
-            ("variability", variability(v.variability)),
-        ];
-        match v.initial() {
-            Some(Initial::Exact) => attrs.push(("initial", "exact")),
-            Some(Initial::Calculated) => attrs.push(("initial", "calculated")),
-            None => {}
-        }
+        let attrs = variable_attributes(v, &vr);
         x.w.write_event(Event::Comment(quick_xml::events::BytesText::new(&format!(" index {} ", i + 1)))).expect("Vec");
         x.open("ScalarVariable", &attrs);
         let derivative = v.derivative_of.map(|state| index_of(state).to_string());

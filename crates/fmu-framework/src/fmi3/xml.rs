@@ -6,7 +6,7 @@
 use crate::model::Model;
 use crate::variables::{check_table, Access, Causality, Initial, Variable};
 use crate::xml::{
-    causality, check_committed_file, fingerprint, num, real_attributes, used, variability, Xml, GENERATION_TOOL,
+    check_committed_file, fingerprint, num, real_attributes, used, variable_attributes, Xml, GENERATION_TOOL,
 };
 
 /// The value reference of the independent variable `time`: one past the table's largest, so
@@ -123,18 +123,7 @@ fn render<M: Model>(token: &str) -> String {
     );
     for v in table {
         let vr = v.vr.to_string();
-        let mut a = vec![
-            ("name", v.name),
-            ("valueReference", vr.as_str()),
-            ("description", v.description),
-            ("causality", causality(v.causality)),
-            ("variability", variability(v.variability)),
-        ];
-        match v.initial() {
-            Some(Initial::Exact) => a.push(("initial", "exact")),
-            Some(Initial::Calculated) => a.push(("initial", "calculated")),
-            None => {}
-        }
+        let mut a = variable_attributes(v, &vr);
         let derivative = v.derivative_of.map(|state| state.to_string());
         match &v.access {
             Access::Real { quantity, start, range, .. } => {
