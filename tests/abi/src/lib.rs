@@ -15,6 +15,7 @@ pub mod cycles;
 pub mod description;
 pub mod fmi3;
 pub mod fmu;
+pub mod header_proof;
 pub mod instance;
 pub mod locate;
 pub mod log;

@@ -12,7 +12,9 @@ use std::collections::BTreeSet;
 use std::mem::{align_of, size_of};
 
 use abi_tests::fmi3::{sys, Fmu3, Instance, OK};
+use abi_tests::header_proof::{extern_c_fns, resolve, Written};
 use abi_tests::prelude::{models, workspace_root, Fmu};
+use abi_tests::type_table;
 use fmu_framework::fmi3::ffi;
 
 // ---- 1. types and constants -------------------------------------------------------------
@@ -236,12 +238,7 @@ header_table!(
 fn framework_type(text: &str) -> Option<String> {
     use ffi::*;
     use std::ffi::c_char;
-    macro_rules! table {
-        ($($t:ty),* $(,)?) => {
-            [$((stringify!($t).replace(' ', ""), type_name::<$t>())),*]
-        };
-    }
-    let table = table!(
+    let table = type_table!(
         (),
         usize,
         *const c_char,
@@ -296,32 +293,12 @@ fn framework_type(text: &str) -> Option<String> {
         *mut fmi3String,
         *mut fmi3ValueReference,
     );
-    let key = text.replace(' ', "");
-    table.iter().find(|(k, _)| *k == key).map(|(_, name)| canonical(name))
+    resolve(&table, text).map(canonical)
 }
 
-/// The `extern "C" fn fmi3…` items in a part of the macro's source: (name, parameter types,
-/// return type).
-fn exported(source: &str) -> Vec<(String, Vec<String>, String)> {
-    const MARK: &str = "extern \"C\" fn ";
-    source
-        .match_indices(MARK)
-        .map(|(at, _)| {
-            let rest = &source[at + MARK.len()..];
-            let open = rest.find('(').expect("(");
-            let close = open + rest[open..].find(')').expect(")"); // parameter types have no parentheses
-            let body = close + rest[close..].find('{').expect("{");
-            let params = rest[open + 1..close]
-                .split(',')
-                .map(str::trim)
-                .filter(|p| !p.is_empty())
-                .map(|p| p.split_once(':').expect("name: type").1.trim().to_string())
-                .collect();
-            let ret = rest[close + 1..body].trim().strip_prefix("->").map_or("()", str::trim).to_string();
-            (rest[..open].trim().to_string(), params, ret)
-        })
-        .filter(|(name, ..)| name.starts_with("fmi3"))
-        .collect()
+/// The `extern "C" fn fmi3…` items in a part of the macro's source.
+fn exported(source: &str) -> Vec<Written> {
+    extern_c_fns(source, "fmi3")
 }
 
 fn export_source() -> String {

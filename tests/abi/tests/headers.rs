@@ -10,7 +10,9 @@ use std::marker::PhantomData;
 use std::mem::{align_of, offset_of, size_of};
 use std::sync::Mutex;
 
+use abi_tests::header_proof::{extern_c_fns, resolve};
 use abi_tests::prelude::{assert_bit_identical, models, workspace_root, Api, Fmu, PLANT};
+use abi_tests::type_table;
 use fmi_sys::fmi2 as sys;
 use fmu_framework::fmi2::ffi;
 
@@ -241,12 +243,7 @@ with_functions!(header_table);
 /// (`use $crate::ffi::*; use std::ffi::c_char;`), resolved by the compiler.
 fn framework_type(text: &str) -> Option<String> {
     use ffi::*;
-    macro_rules! table {
-        ($($t:ty),* $(,)?) => {
-            [$((stringify!($t).replace(' ', ""), type_name::<$t>())),*]
-        };
-    }
-    let table = table!(
+    let table = type_table!(
         (),
         usize,
         *mut usize,
@@ -275,30 +272,7 @@ fn framework_type(text: &str) -> Option<String> {
         *mut fmi2FMUstate,
         *mut fmi2EventInfo,
     );
-    let key = text.replace(' ', "");
-    table.iter().find(|(k, _)| *k == key).map(|(_, name)| canonical(name))
-}
-
-/// The `extern "C" fn` items in the source of `export_fmu!`: (name, parameter types, return type).
-fn exported_in_source(source: &str) -> Vec<(String, Vec<String>, String)> {
-    const MARK: &str = "extern \"C\" fn ";
-    source
-        .match_indices(MARK)
-        .map(|(at, _)| {
-            let rest = &source[at + MARK.len()..];
-            let open = rest.find('(').expect("(");
-            let close = open + rest[open..].find(')').expect(")"); // parameter types have no parentheses
-            let body = close + rest[close..].find('{').expect("{");
-            let params = rest[open + 1..close]
-                .split(',')
-                .map(str::trim)
-                .filter(|p| !p.is_empty())
-                .map(|p| p.split_once(':').expect("name: type").1.trim().to_string())
-                .collect();
-            let ret = rest[close + 1..body].trim().strip_prefix("->").map_or("()", str::trim).to_string();
-            (rest[..open].trim().to_string(), params, ret)
-        })
-        .collect()
+    resolve(&table, text).map(canonical)
 }
 
 /// The Model Exchange functions of fmi2Functions.h and their typedefs (exported by
@@ -328,8 +302,7 @@ fn model_exchange_signatures() -> Vec<(&'static str, Signature)> {
 fn differences_from_the_header(source: &str) -> Vec<String> {
     let mut header = header_signatures();
     header.extend(model_exchange_signatures());
-    let exported: Vec<_> =
-        exported_in_source(source).into_iter().filter(|(name, ..)| name.starts_with("fmi2")).collect();
+    let exported = extern_c_fns(source, "fmi2");
     let header_names: BTreeSet<&str> = header.iter().map(|(n, _)| *n).collect();
     let exported_names: BTreeSet<&str> = exported.iter().map(|(n, ..)| n.as_str()).collect();
     let mut differences: Vec<String> =
@@ -357,7 +330,7 @@ fn every_function_exported_by_export_fmu_has_the_header_signature() {
     let source = export_fmu_source();
     // 34 common and Co-Simulation functions, 10 Model Exchange ones, and
     // fmi2GetDirectionalDerivative twice (refused without an Ode face, served with one).
-    assert_eq!(exported_in_source(&source).iter().filter(|(n, ..)| n.starts_with("fmi2")).count(), 34 + 10 + 1);
+    assert_eq!(extern_c_fns(&source, "fmi2").len(), 34 + 10 + 1);
     assert_eq!(differences_from_the_header(&source), Vec::<String>::new());
     let header_names: BTreeSet<&str> = header_signatures().iter().map(|(n, _)| *n).collect();
     assert_eq!(Api::NAMES.iter().copied().collect::<BTreeSet<_>>(), header_names, "the harness covers every function");
