@@ -8,9 +8,8 @@
 //! angle φ = τ t²/(2J) and the deflection δ = τ/(J_m ω²)·(1 − cos ωt) give
 //! θ_l = φ − (J_m/J)·δ and θ_m = φ + (J_l/J)·δ.
 
-use std::time::Instant;
-
 use abi_tests::prelude::Fmu;
+use abi_tests::timing::median_ns;
 
 const TAU: f64 = 0.1;
 
@@ -20,19 +19,6 @@ fn exact(t: f64, jm: f64, jl: f64, k: f64) -> (f64, f64) {
     let phi = TAU * t * t / (2.0 * j);
     let delta = TAU / (jm * w2) * (1.0 - (w2.sqrt() * t).cos());
     (phi - jm / j * delta, phi + jl / j * delta)
-}
-
-/// Median of `f` over `reps` runs, in nanoseconds per call for `calls` calls per run.
-fn median_ns(reps: usize, calls: usize, mut f: impl FnMut()) -> f64 {
-    let mut runs: Vec<f64> = (0..reps)
-        .map(|_| {
-            let t0 = Instant::now();
-            f();
-            t0.elapsed().as_secs_f64() * 1e9 / calls as f64
-        })
-        .collect();
-    runs.sort_by(f64::total_cmp);
-    runs[reps / 2]
 }
 
 fn plant_step_cost(h: f64, tolerance: Option<f64>) {

@@ -3,23 +3,9 @@
 //! `cargo run --release -p abi-tests --example fmi3_bench` (loads target/release libraries;
 //! build them first with scripts/build-fmus.sh or `cargo build --release`).
 
-use std::time::Instant;
-
 use abi_tests::fmi3::{Fmu3, Instance, OK};
 use abi_tests::prelude::{workspace_root, Fmu};
-
-/// Median of `f` over `reps` runs, in nanoseconds per call for `calls` calls per run.
-fn median_ns(reps: usize, calls: usize, mut f: impl FnMut()) -> f64 {
-    let mut runs: Vec<f64> = (0..reps)
-        .map(|_| {
-            let t0 = Instant::now();
-            f();
-            t0.elapsed().as_secs_f64() * 1e9 / calls as f64
-        })
-        .collect();
-    runs.sort_by(f64::total_cmp);
-    runs[reps / 2]
-}
+use abi_tests::timing::median_ns;
 
 fn running(fmu: &Fmu3) -> Instance<'_> {
     let i = Instance::co_simulation(fmu);

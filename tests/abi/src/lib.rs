@@ -24,3 +24,4 @@ pub mod prelude;
 pub mod rng;
 pub mod standard;
 pub mod state_axis;
+pub mod timing;
