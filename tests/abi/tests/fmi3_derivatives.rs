@@ -4,6 +4,7 @@
 //! structure (outputs and state derivatives; states, Float64 inputs); wrong seed or
 //! sensitivity lengths are refused.
 
+use abi_tests::fmi3::sys::fmi3Status;
 use abi_tests::fmi3::{Fmu3, Instance, ERROR, OK};
 use abi_tests::prelude::{models, Fmu};
 
@@ -55,6 +56,36 @@ fn directional(i: &Instance<'_>, unknowns: &[u32], knowns: &[u32], seed: &[f64])
     out
 }
 
+/// fmi3GetAdjointDerivative with the seed and sensitivity lengths stated as given.
+///
+/// # Safety
+/// `n_seed` and `n_sensitivity` are the lengths of `seed` and `sensitivity`, or lengths the
+/// library refuses before it touches the arrays.
+unsafe fn adjoint_derivative(
+    i: &Instance<'_>,
+    unknowns: &[u32],
+    knowns: &[u32],
+    seed: &[f64],
+    n_seed: usize,
+    sensitivity: &mut [f64],
+    n_sensitivity: usize,
+) -> fmi3Status {
+    // SAFETY: a live instance; the caller vouches for the stated lengths.
+    unsafe {
+        i.fmu.lib.fmi3GetAdjointDerivative(
+            i.c,
+            unknowns.as_ptr(),
+            unknowns.len(),
+            knowns.as_ptr(),
+            knowns.len(),
+            seed.as_ptr(),
+            n_seed,
+            sensitivity.as_mut_ptr(),
+            n_sensitivity,
+        )
+    }
+}
+
 fn plants() -> Vec<Fmu3> {
     let plants: Vec<Fmu3> =
         models().iter().map(|m| Fmu3::open(m, &Fmu::load(m).path)).filter(|f| f.model_exchange).collect();
@@ -76,20 +107,9 @@ fn the_adjoint_is_the_transpose_of_the_directional_jacobian() {
         assert!(columns.iter().flatten().any(|&x| x != 0.0), "{}: a non-trivial Jacobian", fmu.model);
         let v: Vec<f64> = (0..unknowns.len()).map(|k| 1.0 + 0.5 * k as f64).collect();
         let mut adjoint = vec![f64::NAN; knowns.len()];
-        // SAFETY: header-typed call on a live instance, arrays as long as stated.
-        let status = unsafe {
-            fmu.lib.fmi3GetAdjointDerivative(
-                i.c,
-                unknowns.as_ptr(),
-                unknowns.len(),
-                knowns.as_ptr(),
-                knowns.len(),
-                v.as_ptr(),
-                v.len(),
-                adjoint.as_mut_ptr(),
-                adjoint.len(),
-            )
-        };
+        let n_adjoint = adjoint.len();
+        // SAFETY: arrays as long as stated.
+        let status = unsafe { adjoint_derivative(&i, &unknowns, &knowns, &v, v.len(), &mut adjoint, n_adjoint) };
         assert_eq!(status, OK, "{:?}", i.log.texts());
         for (j, column) in columns.iter().enumerate() {
             let expected: f64 = v.iter().zip(column).map(|(a, b)| a * b).sum();
@@ -97,20 +117,9 @@ fn the_adjoint_is_the_transpose_of_the_directional_jacobian() {
         }
         // Lengths of the other space are refused, naming the function.
         i.log.clear();
-        // SAFETY: as above; the lengths are wrong on purpose and checked before use.
-        let status = unsafe {
-            fmu.lib.fmi3GetAdjointDerivative(
-                i.c,
-                unknowns.as_ptr(),
-                unknowns.len(),
-                knowns.as_ptr(),
-                knowns.len(),
-                v.as_ptr(),
-                knowns.len(),
-                adjoint.as_mut_ptr(),
-                unknowns.len(),
-            )
-        };
+        // SAFETY: the lengths are wrong on purpose; the library checks them before reading or writing.
+        let status =
+            unsafe { adjoint_derivative(&i, &unknowns, &knowns, &v, knowns.len(), &mut adjoint, unknowns.len()) };
         assert_eq!(status, ERROR);
         assert!(i.log.texts().iter().any(|m| m.starts_with("fmi3GetAdjointDerivative: nSeed")), "{:?}", i.log.texts());
     }
