@@ -6,6 +6,15 @@ import os
 import subprocess
 import sys
 
+# The SSP packages scripts/build-fmus.sh writes to dist/ssp (test_ssp.py, test_ssp_tools.py).
+SSP_PACKAGES = [
+    "FlexibleJointAxis",
+    "FlexibleJointAxisNDC",
+    "FlexibleJointAxisSlidingMode",
+    "FlexibleJointArm2",
+    "FlexibleJointArm2ModelBased",
+]
+
 
 def run_flexjoint(*args: str, timeout: float = 60, env: dict | None = None) -> subprocess.CompletedProcess:
     """``python -m flexjoint ARGS`` in a child process (text output captured); the caller checks it."""

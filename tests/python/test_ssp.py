@@ -23,15 +23,9 @@ from flexjoint.ssp.fmu_info import SspError
 from flexjoint.ssp.read import read_package
 from flexjoint.ssp.run import simulate
 from flexjoint.ssp.systems import LAW_MODES, all_systems
+from helpers import SSP_PACKAGES as PACKAGES
 
 SSP_DIR = DIST_DIR / "ssp"
-PACKAGES = [
-    "FlexibleJointAxis",
-    "FlexibleJointAxisNDC",
-    "FlexibleJointAxisSlidingMode",
-    "FlexibleJointArm2",
-    "FlexibleJointArm2ModelBased",
-]
 SUMMARY = REPO_ROOT / "results" / "summary.json"
 
 

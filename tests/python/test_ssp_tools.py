@@ -21,14 +21,8 @@ import pytest
 from conftest import DIST_DIR
 from flexjoint.ssp.read import read_package
 from flexjoint.ssp.run import simulate
+from helpers import SSP_PACKAGES as PACKAGES
 
-PACKAGES = [
-    "FlexibleJointAxis",
-    "FlexibleJointAxisNDC",
-    "FlexibleJointAxisSlidingMode",
-    "FlexibleJointArm2",
-    "FlexibleJointArm2ModelBased",
-]
 COUPLING = {"fmpy": "jacobi-zero", "libcosim": "jacobi", "ecos": "jacobi"}
 TOL = 1e-9
 ARMS = ("FlexibleJointArm2", "FlexibleJointArm2ModelBased")
