@@ -44,23 +44,24 @@ def fmi3_files(identifiers) -> tuple:
     return paths
 
 
+def both_editions(loop, fmi2_paths, fmi3_ids):
+    """The same loop once per edition, Python engine: {2: FMI 2.0 loop, 3: FMI 3.0 loop}."""
+    with (
+        loop(*fmi2_paths, engine="python", fmi=2) as two,
+        loop(*fmi3_files(fmi3_ids), engine="python", fmi=3) as three,
+    ):
+        yield {2: two, 3: three}
+
+
 @pytest.fixture(scope="module")
 def links(plant_fmu_path, controller_fmu_path):
     """One single-link loop per edition, Python engine."""
-    with (
-        ClosedLoop(plant_fmu_path, controller_fmu_path, engine="python", fmi=2) as two,
-        ClosedLoop(*fmi3_files(SINGLE_LINK_IDS), engine="python", fmi=3) as three,
-    ):
-        yield {2: two, 3: three}
+    yield from both_editions(ClosedLoop, (plant_fmu_path, controller_fmu_path), SINGLE_LINK_IDS)
 
 
 @pytest.fixture(scope="module")
 def arms(arm2_fmu_path, arm2_controller_fmu_path):
-    with (
-        Arm2Loop(arm2_fmu_path, arm2_controller_fmu_path, engine="python", fmi=2) as two,
-        Arm2Loop(*fmi3_files(ARM2_IDS), engine="python", fmi=3) as three,
-    ):
-        yield {2: two, 3: three}
+    yield from both_editions(Arm2Loop, (arm2_fmu_path, arm2_controller_fmu_path), ARM2_IDS)
 
 
 def test_the_loops_load_the_edition_asked_for(links, arms):
