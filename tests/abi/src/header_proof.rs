@@ -1,6 +1,53 @@
 //! What the two header proofs (tests/headers.rs for FMI 2.0, tests/fmi3_headers.rs for FMI 3.0)
-//! share: reading the `extern "C" fn` items out of the export macro's source, and resolving the
-//! parameter types written there through a table the compiler fills.
+//! share: the signature of a function pointer type, reading the `extern "C" fn` items out of the
+//! export macro's source, and resolving the parameter types written there through a table the
+//! compiler fills.
+
+use std::any::type_name;
+
+/// Parameter and return types of a function pointer type, as `type_name`s put through the
+/// proof's `canonical` (which says which names count as one type there).
+#[derive(Debug, PartialEq)]
+pub struct Signature {
+    pub params: Vec<String>,
+    pub ret: String,
+}
+
+pub trait HasSignature {
+    fn signature(canonical: fn(&str) -> String) -> Signature;
+}
+
+macro_rules! impl_has_signature {
+    ($($a:ident)*) => {
+        impl<R $(, $a)*> HasSignature for Option<unsafe extern "C" fn($($a),*) -> R> {
+            fn signature(canonical: fn(&str) -> String) -> Signature {
+                Signature { params: vec![$(canonical(type_name::<$a>())),*], ret: canonical(type_name::<R>()) }
+            }
+        }
+    };
+}
+
+impl_has_signature!();
+impl_has_signature!(A);
+impl_has_signature!(A B);
+impl_has_signature!(A B C);
+impl_has_signature!(A B C D);
+impl_has_signature!(A B C D E);
+impl_has_signature!(A B C D E F);
+impl_has_signature!(A B C D E F G);
+impl_has_signature!(A B C D E F G H);
+impl_has_signature!(A B C D E F G H I);
+impl_has_signature!(A B C D E F G H I J);
+impl_has_signature!(A B C D E F G H I J K);
+impl_has_signature!(A B C D E F G H I J K L);
+
+/// The signature of the type of a function pointer field (`Option<fn>` written as `fn`).
+pub fn signature_of<F>(_: &F, canonical: fn(&str) -> String) -> Signature
+where
+    Option<F>: HasSignature,
+{
+    <Option<F> as HasSignature>::signature(canonical)
+}
 
 /// An exported function as written in the macro's source: name, parameter types, return type
 /// (`()` where none is written), each as source text.

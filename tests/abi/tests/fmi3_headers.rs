@@ -7,12 +7,11 @@
 //! being undefined behaviour). The comparison treats `bool` and `u8` as one type, after the
 //! layout check below.
 
-use std::any::type_name;
 use std::collections::BTreeSet;
 use std::mem::{align_of, size_of};
 
 use abi_tests::fmi3::{sys, Fmu3, Instance, OK};
-use abi_tests::header_proof::{extern_c_fns, resolve, Written};
+use abi_tests::header_proof::{extern_c_fns, resolve, HasSignature, Signature, Written};
 use abi_tests::prelude::{models, workspace_root, Fmu};
 use abi_tests::type_table;
 use fmu_framework::fmi3::ffi;
@@ -88,40 +87,6 @@ fn true_and_false_are_the_headers() {
 
 // ---- 2. the signature of every exported function -----------------------------------------
 
-#[derive(Debug, PartialEq)]
-struct Signature {
-    params: Vec<String>,
-    ret: String,
-}
-
-trait HasSignature {
-    fn signature() -> Signature;
-}
-
-macro_rules! impl_has_signature {
-    ($($a:ident)*) => {
-        impl<R $(, $a)*> HasSignature for Option<unsafe extern "C" fn($($a),*) -> R> {
-            fn signature() -> Signature {
-                Signature { params: vec![$(canonical(type_name::<$a>())),*], ret: canonical(type_name::<R>()) }
-            }
-        }
-    };
-}
-
-impl_has_signature!();
-impl_has_signature!(A);
-impl_has_signature!(A B);
-impl_has_signature!(A B C);
-impl_has_signature!(A B C D);
-impl_has_signature!(A B C D E);
-impl_has_signature!(A B C D E F);
-impl_has_signature!(A B C D E F G);
-impl_has_signature!(A B C D E F G H);
-impl_has_signature!(A B C D E F G H I);
-impl_has_signature!(A B C D E F G H I J);
-impl_has_signature!(A B C D E F G H I J K);
-impl_has_signature!(A B C D E F G H I J K L);
-
 /// `bool` (the header's fmi3Boolean) and `u8` (ours) are one type here, after the layout proof.
 fn canonical(name: &str) -> String {
     let mut out = String::new();
@@ -150,7 +115,7 @@ macro_rules! header_table {
 
 macro_rules! paste_types {
     ($($f:ident),*) => {
-        vec![$((stringify!($f), <sys::$f as HasSignature>::signature())),*]
+        vec![$((stringify!($f), <sys::$f as HasSignature>::signature(canonical))),*]
     };
 }
 

@@ -3,14 +3,13 @@
 //! FMI 2.0 standard headers (`fmi-sys`); then the built library is driven through those
 //! header-typed bindings, with fmi-sys's own printf-style C logger.
 
-use std::any::type_name;
 use std::collections::BTreeSet;
 use std::ffi::{c_char, CStr, CString};
 use std::marker::PhantomData;
 use std::mem::{align_of, offset_of, size_of};
 use std::sync::Mutex;
 
-use abi_tests::header_proof::{extern_c_fns, resolve};
+use abi_tests::header_proof::{extern_c_fns, resolve, signature_of, HasSignature, Signature};
 use abi_tests::prelude::{assert_bit_identical, models, workspace_root, Api, Fmu, PLANT};
 use abi_tests::type_table;
 use fmi_sys::fmi2 as sys;
@@ -180,43 +179,6 @@ macro_rules! with_functions {
     };
 }
 
-/// Parameter and return types of a function pointer type, as `type_name`s.
-#[derive(Debug, PartialEq)]
-struct Signature {
-    params: Vec<String>,
-    ret: String,
-}
-
-trait HasSignature {
-    fn signature() -> Signature;
-}
-
-macro_rules! impl_has_signature {
-    ($($a:ident)*) => {
-        impl<R $(, $a)*> HasSignature for Option<unsafe extern "C" fn($($a),*) -> R> {
-            fn signature() -> Signature {
-                Signature { params: vec![$(canonical(type_name::<$a>())),*], ret: canonical(type_name::<R>()) }
-            }
-        }
-    };
-}
-
-impl_has_signature!();
-impl_has_signature!(A);
-impl_has_signature!(A B);
-impl_has_signature!(A B C);
-impl_has_signature!(A B C D);
-impl_has_signature!(A B C D E);
-impl_has_signature!(A B C D E F);
-impl_has_signature!(A B C D E F G);
-
-fn signature_of<F>(_: &F) -> Signature
-where
-    Option<F>: HasSignature,
-{
-    <Option<F> as HasSignature>::signature()
-}
-
 /// The struct is the only nominal type: its two paths are one type for this comparison (its
 /// layout and field types are proved above).
 fn canonical(name: &str) -> String {
@@ -227,12 +189,12 @@ macro_rules! header_table {
     ($($f:ident: $ty:ident),* $(,)?) => {
         /// (name, signature of the header's typedef)
         fn header_signatures() -> Vec<(&'static str, Signature)> {
-            vec![$((stringify!($f), <sys::$ty as HasSignature>::signature())),*]
+            vec![$((stringify!($f), <sys::$ty as HasSignature>::signature(canonical))),*]
         }
 
         /// (name, signature of the test harness's function pointer)
         fn harness_signatures(api: &Api) -> Vec<(&'static str, Signature)> {
-            vec![$((stringify!($f), signature_of(&api.$f))),*]
+            vec![$((stringify!($f), signature_of(&api.$f, canonical))),*]
         }
     };
 }
@@ -280,7 +242,7 @@ fn framework_type(text: &str) -> Option<String> {
 fn model_exchange_signatures() -> Vec<(&'static str, Signature)> {
     macro_rules! table {
         ($($f:ident: $ty:ident),* $(,)?) => {
-            vec![$((stringify!($f), <sys::$ty as HasSignature>::signature())),*]
+            vec![$((stringify!($f), <sys::$ty as HasSignature>::signature(canonical))),*]
         };
     }
     table!(
