@@ -35,6 +35,7 @@
 
 #![allow(non_upper_case_globals)] // the standard's constant names
 
+use abi_tests::cells::fmi2_status_name as status_name;
 use abi_tests::prelude as common;
 
 use std::collections::HashSet;
@@ -442,18 +443,6 @@ struct Session {
     /// Blobs already round-tripped (the property depends on the bytes alone): each is checked
     /// once per input, which keeps the FMUs' bitwise CRC from dominating the run time.
     round_tripped: HashSet<Vec<u8>>,
-}
-
-fn status_name(s: fmi2Status) -> String {
-    match s {
-        fmi2OK => "fmi2OK".into(),
-        fmi2Warning => "fmi2Warning".into(),
-        fmi2Discard => "fmi2Discard".into(),
-        fmi2Error => "fmi2Error".into(),
-        fmi2Fatal => "fmi2Fatal".into(),
-        fmi2Pending => "fmi2Pending".into(),
-        other => format!("status {other}"),
-    }
 }
 
 fn reals_text(values: &[f64]) -> String {

@@ -280,7 +280,17 @@ impl Case {
     }
 }
 
+/// A status as the cells' messages name it: [`VOID`] is a void function's "(returned)".
 pub fn status_name(s: fmi2Status) -> String {
+    if s == VOID {
+        "(returned)".into()
+    } else {
+        fmi2_status_name(s)
+    }
+}
+
+/// The standard's name of a status an FMI 2.0 function returned ("status N" for any other value).
+pub fn fmi2_status_name(s: fmi2Status) -> String {
     match s {
         fmi2OK => "fmi2OK".into(),
         fmi2Warning => "fmi2Warning".into(),
@@ -288,7 +298,6 @@ pub fn status_name(s: fmi2Status) -> String {
         fmi2Error => "fmi2Error".into(),
         fmi2Fatal => "fmi2Fatal".into(),
         fmi2Pending => "fmi2Pending".into(),
-        VOID => "(returned)".into(),
         other => format!("status {other}"),
     }
 }
