@@ -133,7 +133,8 @@ def test_archive_layout_is_deterministic_and_standard(model):
         infos = z.infolist()
         names = [i.filename for i in infos]
         assert names == sorted(names), "entries are sorted"
-        assert set(names) == {"modelDescription.xml", f"binaries/linux64/{model}.so", "documentation/index.html"}
+        binaries = {f"binaries/linux64/{model}.so", f"binaries/win64/{model}.dll"}  # test_platforms.py: which CPU
+        assert set(names) == {"modelDescription.xml", "documentation/index.html"} | binaries
         for i in infos:
             assert not i.filename.startswith(("./", "/")) and "\\" not in i.filename
             assert i.date_time == (1980, 1, 1, 0, 0, 0), f"{i.filename}: fixed timestamp"

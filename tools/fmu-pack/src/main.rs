@@ -1,16 +1,32 @@
-//! `fmu-pack [--lib-dir DIR] (--all | <ModelIdentifier>...)`: writes `dist/<ModelIdentifier>.fmu`
-//! (FMI 2.0) and `dist/fmi3/<ModelIdentifier>.fmu` (FMI 3.0) for each registered FMU (or those
-//! named) from `DIR/lib<ModelIdentifier>.so` (default `target/release`, relative to the
-//! workspace): one binary serves both editions, so both archives carry the same library. `fmu-pack --list-packages` prints
-//! `-p <package>` for every FMU crate, for `cargo build`, and `--list-identifiers` their model
-//! identifiers. The FMUs are those the crate
-//! manifests register (crates/fmu-registry).
+//! `fmu-pack [--lib-dir DIR] [--win64 DIR] [--aarch64 DIR] (--all | <ModelIdentifier>...)`:
+//! writes the archives of each registered FMU (or of those named) from the libraries built for
+//! each platform:
 //!
-//! The model description is taken from the shared library itself (its exported
+//! | archive | FMI | binaries |
+//! |---|---|---|
+//! | `dist/<Id>.fmu` | 2.0 | `linux64/<Id>.so` (x86-64), `win64/<Id>.dll` |
+//! | `dist/fmi3/<Id>.fmu` | 3.0 | `x86_64-linux/`, `x86_64-windows/`, `aarch64-linux/` |
+//! | `dist/linux-aarch64/<Id>.fmu` | 2.0 | `linux64/<Id>.so` (aarch64), `win64/<Id>.dll` |
+//!
+//! `--lib-dir` holds the x86-64 Linux build (`lib<Id>.so`, default `target/release`, relative
+//! to the workspace), `--win64` the Windows x64 one (`<Id>.dll`), `--aarch64` the aarch64 Linux
+//! one (`lib<Id>.so`). Without `--win64` or `--aarch64` the archives carry only the platforms
+//! given (the aarch64 FMI 2.0 set is then not written): a quick local build. FMI 2.0 names no
+//! aarch64 platform, and fmpy and OpenModelica load `binaries/linux64/` on any 64-bit Linux,
+//! whatever its CPU, so aarch64 hosts get an FMI 2.0 set of their own (README, "Platforms").
+//! One library serves both FMI editions, so the FMI 2.0 and 3.0 archives carry the same bytes.
+//! `fmu-pack --list-packages` prints `-p <package>` for every FMU crate, for `cargo build`,
+//! and `--list-identifiers` their model identifiers. The FMUs are those the crate manifests
+//! register (crates/fmu-registry).
+//!
+//! The model description is taken from the x86-64 Linux library itself (its exported
 //! `fmu_framework_model_description`, `fmu_framework_model_description3`), so the archive's XML
 //! and binary cannot disagree; it must also equal the committed `modelDescription.xml` /
-//! `modelDescription3.xml` beside the FMU's code. The archive is
-//! deterministic: entries sorted, fixed timestamps and permissions, forward slashes, no `./`.
+//! `modelDescription3.xml` beside the FMU's code. The other platforms' libraries cannot be
+//! loaded here; the ABI suite cross-built for each of them checks, on that platform, that they
+//! export the same descriptions (tests/abi/tests/platforms.rs, run by scripts/cross-test.sh on
+//! the binaries of these archives). The archive is deterministic: entries sorted, fixed timestamps and
+//! permissions, forward slashes, no `./`.
 
 use std::collections::BTreeMap;
 use std::ffi::{c_char, CStr};
@@ -27,35 +43,95 @@ fn workspace_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..").canonicalize().expect("workspace root")
 }
 
-/// An FMI version's archive: where its description and binary come from and go.
+/// A platform the FMUs are built for, and where its build is.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+enum Platform {
+    /// x86-64 Linux: the host build, whose library is loaded for the description.
+    Linux64,
+    Win64,
+    Aarch64Linux,
+}
+
+impl Platform {
+    /// The library of `model` in that platform's build directory.
+    fn library_file(self, model: &str) -> String {
+        match self {
+            Platform::Win64 => format!("{model}.dll"),
+            Platform::Linux64 | Platform::Aarch64Linux => format!("lib{model}.so"),
+        }
+    }
+
+    /// The name of the binary in the archive.
+    fn archive_file(self, model: &str) -> String {
+        match self {
+            Platform::Win64 => format!("{model}.dll"),
+            Platform::Linux64 | Platform::Aarch64Linux => format!("{model}.so"),
+        }
+    }
+}
+
+/// One archive set: the FMI version, where its description comes from, and which platform's
+/// library goes into which `binaries/` folder.
 struct Edition {
     /// The framework's export that returns the description (NUL-terminated symbol name).
     symbol: &'static [u8],
     /// The committed description beside the FMU's code.
     committed: &'static str,
-    /// The binaries folder of the platform (FMI 2.0: `linux64`; FMI 3.0: `x86_64-linux`).
-    platform: &'static str,
+    /// `binaries/<folder>` and the platform whose library goes there.
+    binaries: &'static [(&'static str, Platform)],
     /// The folder of `dist/` the archive goes to.
     folder: &'static str,
     label: &'static str,
 }
 
-const EDITIONS: [Edition; 2] = [
+const FMI2: &[u8] = b"fmu_framework_model_description\0";
+const FMI3: &[u8] = b"fmu_framework_model_description3\0";
+
+const EDITIONS: [Edition; 3] = [
     Edition {
-        symbol: b"fmu_framework_model_description\0",
+        symbol: FMI2,
         committed: "modelDescription.xml",
-        platform: "linux64",
+        binaries: &[("linux64", Platform::Linux64), ("win64", Platform::Win64)],
         folder: "",
         label: "FMI 2.0",
     },
     Edition {
-        symbol: b"fmu_framework_model_description3\0",
+        symbol: FMI3,
         committed: "modelDescription3.xml",
-        platform: "x86_64-linux",
+        binaries: &[
+            ("x86_64-linux", Platform::Linux64),
+            ("x86_64-windows", Platform::Win64),
+            ("aarch64-linux", Platform::Aarch64Linux),
+        ],
         folder: "fmi3",
         label: "FMI 3.0",
     },
+    // FMI 2.0 for aarch64 Linux hosts: fmpy and OpenModelica read `linux64` on any 64-bit Linux.
+    Edition {
+        symbol: FMI2,
+        committed: "modelDescription.xml",
+        binaries: &[("linux64", Platform::Aarch64Linux), ("win64", Platform::Win64)],
+        folder: "linux-aarch64",
+        label: "FMI 2.0",
+    },
 ];
+
+/// Where each platform's build is; `None` for a platform not built.
+struct Builds {
+    linux64: PathBuf,
+    win64: Option<PathBuf>,
+    aarch64: Option<PathBuf>,
+}
+
+impl Builds {
+    fn dir(&self, platform: Platform) -> Option<&Path> {
+        match platform {
+            Platform::Linux64 => Some(&self.linux64),
+            Platform::Win64 => self.win64.as_deref(),
+            Platform::Aarch64Linux => self.aarch64.as_deref(),
+        }
+    }
+}
 
 /// The model description of one edition compiled into a built FMU library.
 fn description_from_library(library: &Path, symbol: &[u8]) -> Result<String, String> {
@@ -152,34 +228,45 @@ pre{{background:#f4f4f4;padding:0.6em}}</style></head>\n<body>\n<h1>{model}</h1>
     ))
 }
 
-fn pack(root: &Path, lib_dir: &Path, fmu: &FmuCrate, edition: &Edition) -> Result<PathBuf, String> {
+/// Writes the archive of `fmu` in `edition`; `Ok(None)` when the edition needs a platform that
+/// was not built and carries no binary of the host (the aarch64 FMI 2.0 set of a quick build).
+fn pack(root: &Path, builds: &Builds, fmu: &FmuCrate, edition: &Edition) -> Result<Option<PathBuf>, String> {
     let model = fmu.identifier.as_str();
-    let library = root.join(lib_dir).join(format!("lib{model}.so"));
-    let xml = description_from_library(&library, edition.symbol)?;
+    if !edition.binaries.iter().any(|&(_, p)| p == Platform::Linux64) && builds.aarch64.is_none() {
+        return Ok(None);
+    }
+    let host = root.join(&builds.linux64).join(Platform::Linux64.library_file(model));
+    let xml = description_from_library(&host, edition.symbol)?;
     let committed_path = fmu.dir.join(edition.committed);
     let committed = std::fs::read_to_string(&committed_path).unwrap_or_default();
     if committed != xml {
         return Err(format!(
             "{} differs from the description built into {} (run UPDATE_MODEL_DESCRIPTIONS=1 cargo test)",
             committed_path.display(),
-            library.display()
+            host.display()
         ));
     }
     let crate_dir = &fmu.dir;
     let equations = std::fs::read_to_string(crate_dir.join("documentation.html"))
         .map_err(|e| format!("{}: {e}", crate_dir.join("documentation.html").display()))?;
-    let binary = std::fs::read(&library).map_err(|e| e.to_string())?;
 
     let mut entries: BTreeMap<String, (Vec<u8>, u32)> = BTreeMap::new();
+    for &(folder, platform) in edition.binaries {
+        let Some(dir) = builds.dir(platform) else { continue };
+        let library = root.join(dir).join(platform.library_file(model));
+        let binary = std::fs::read(&library).map_err(|e| format!("{}: {e}", library.display()))?;
+        entries.insert(format!("binaries/{folder}/{}", platform.archive_file(model)), (binary, 0o755));
+    }
     entries.insert("modelDescription.xml".into(), (xml.clone().into_bytes(), 0o644));
-    entries.insert(format!("binaries/{}/{model}.so", edition.platform), (binary, 0o755));
     let page = documentation(model, &xml, &equations, edition.label)?;
     entries.insert("documentation/index.html".into(), (page.into_bytes(), 0o644));
 
     let dist = root.join("dist").join(edition.folder);
     std::fs::create_dir_all(&dist).map_err(|e| e.to_string())?;
     let out = dist.join(format!("{model}.fmu"));
-    let file = std::fs::File::create(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+    // Written beside and renamed: a reader never sees half an archive.
+    let partial = dist.join(format!(".{model}.fmu.partial"));
+    let file = std::fs::File::create(&partial).map_err(|e| format!("{}: {e}", partial.display()))?;
     let mut zip = ZipWriter::new(file);
     for (name, (bytes, mode)) in &entries {
         let options = SimpleFileOptions::default()
@@ -190,20 +277,37 @@ fn pack(root: &Path, lib_dir: &Path, fmu: &FmuCrate, edition: &Edition) -> Resul
         zip.write_all(bytes).map_err(|e| e.to_string())?;
     }
     zip.finish().map_err(|e| e.to_string())?;
-    Ok(out)
+    std::fs::rename(&partial, &out).map_err(|e| format!("{}: {e}", out.display()))?;
+    Ok(Some(out))
+}
+
+/// Removes `--flag DIR` from `args`; `Err` when the directory is missing.
+fn take_dir(args: &mut Vec<String>, flag: &str) -> Result<Option<PathBuf>, String> {
+    let Some(i) = args.iter().position(|a| a == flag) else { return Ok(None) };
+    if i + 1 >= args.len() {
+        return Err(format!("{flag} needs a directory"));
+    }
+    let dir = PathBuf::from(args.remove(i + 1));
+    args.remove(i);
+    Ok(Some(dir))
 }
 
 fn main() -> ExitCode {
     let mut args: Vec<String> = std::env::args().skip(1).collect();
-    let mut lib_dir = PathBuf::from("target/release");
-    if let Some(i) = args.iter().position(|a| a == "--lib-dir") {
-        if i + 1 >= args.len() {
-            eprintln!("fmu-pack: --lib-dir needs a directory");
+    let dirs = (|| -> Result<Builds, String> {
+        Ok(Builds {
+            linux64: take_dir(&mut args, "--lib-dir")?.unwrap_or_else(|| PathBuf::from("target/release")),
+            win64: take_dir(&mut args, "--win64")?,
+            aarch64: take_dir(&mut args, "--aarch64")?,
+        })
+    })();
+    let builds = match dirs {
+        Ok(builds) => builds,
+        Err(e) => {
+            eprintln!("fmu-pack: {e}");
             return ExitCode::from(2);
         }
-        lib_dir = PathBuf::from(args.remove(i + 1));
-        args.remove(i);
-    }
+    };
     let root = workspace_root();
     let registered = match fmu_registry::discover(&root) {
         Ok(fmus) if !fmus.is_empty() => fmus,
@@ -230,7 +334,7 @@ fn main() -> ExitCode {
         ["--all"] => registered.iter().collect(),
         [] => {
             eprintln!(
-                "usage: fmu-pack [--lib-dir DIR] (--all | --list-packages | --list-identifiers | <ModelIdentifier>...)"
+                "usage: fmu-pack [--lib-dir DIR] [--win64 DIR] [--aarch64 DIR] (--all | --list-packages | --list-identifiers | <ModelIdentifier>...)"
             );
             return ExitCode::from(2);
         }
@@ -250,8 +354,9 @@ fn main() -> ExitCode {
     };
     for fmu in chosen {
         for edition in &EDITIONS {
-            match pack(&root, &lib_dir, fmu, edition) {
-                Ok(path) => println!("wrote {}", path.strip_prefix(&root).unwrap_or(&path).display()),
+            match pack(&root, &builds, fmu, edition) {
+                Ok(Some(path)) => println!("wrote {}", path.strip_prefix(&root).unwrap_or(&path).display()),
+                Ok(None) => {}
                 Err(e) => {
                     eprintln!("fmu-pack: {}: {}: {e}", fmu.identifier, edition.label);
                     return ExitCode::FAILURE;
