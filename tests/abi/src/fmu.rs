@@ -2,7 +2,7 @@
 
 use std::ffi::{c_char, CStr, CString};
 use std::path::PathBuf;
-use std::sync::{Arc, Mutex, OnceLock};
+use std::sync::{Arc, Mutex, OnceLock, PoisonError, RwLock, RwLockWriteGuard};
 
 use fmu_framework::fmi2::ffi::*;
 use libloading::Library;
@@ -190,7 +190,8 @@ impl Fmu {
         Instance { fmu: self, c, log }
     }
 
-    /// fmi2Instantiate with the given callback structure.
+    /// fmi2Instantiate with the given callback structure; waits while a test holds
+    /// [`no_new_instances`].
     pub fn instantiate_with(
         &self,
         functions: &fmi2CallbackFunctions,
@@ -201,6 +202,7 @@ impl Fmu {
     ) -> fmi2Component {
         let guid = CString::new(guid).unwrap();
         let resources = c"file:///nonexistent/resources";
+        let _gate = NEW_INSTANCES.read().unwrap_or_else(PoisonError::into_inner);
         // SAFETY: every pointer is valid for the duration of the call; the callbacks' environment
         // (a `Log`) is kept alive by the caller until the instance is freed.
         unsafe {
@@ -232,4 +234,16 @@ pub struct Roles {
     pub enumeration: Option<&'static ScalarVariable>,
     /// A value reference no variable has.
     pub unknown_vr: u32,
+}
+
+/// Taken (shared) by every instantiation of the harness, and exclusively by [`no_new_instances`].
+static NEW_INSTANCES: RwLock<()> = RwLock::new(());
+
+/// While the guard lives, no thread of this process makes a new instance through the harness.
+/// For a test that calls a library with the address of an instance it has freed (double free,
+/// use after free): the allocator may give that address to the next instance made on any thread
+/// (Windows' process heap does so at once, glibc's per-thread arenas rarely), and the library
+/// would then rightly take the address for that live instance, freeing another test's instance.
+pub fn no_new_instances() -> RwLockWriteGuard<'static, ()> {
+    NEW_INSTANCES.write().unwrap_or_else(PoisonError::into_inner)
 }

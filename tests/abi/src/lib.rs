@@ -6,11 +6,15 @@
 //! Nothing here knows a particular model: the FMUs come from the workspace's registry
 //! ([`locate::models`]) and `Fmu::load(model)` works the same way for any library built with
 //! `fmu_framework::export_fmu!`.
+// The harness's inputs may use the C runtime's sin (clippy.toml): they are the same within one
+// platform, and tests/platforms.rs, which compares platforms, computes its own without libm.
+#![allow(clippy::disallowed_methods)]
 #![allow(non_upper_case_globals)] // the standard's constant names, used in patterns
 
 pub mod api;
 pub mod calls;
 pub mod cells;
+pub mod closed_loop;
 pub mod cycles;
 pub mod description;
 pub mod fmi3;

@@ -26,7 +26,7 @@ fn target_dir() -> PathBuf {
     }
 }
 
-/// `libX.so` on Linux: the file name of the shared library of model `X`.
+/// `libX.so` on Linux, `X.dll` on Windows: the file name of the shared library of model `X`.
 pub fn library_file_name(model: &str) -> String {
     format!("{}{model}{}", env::consts::DLL_PREFIX, env::consts::DLL_SUFFIX)
 }
@@ -34,11 +34,23 @@ pub fn library_file_name(model: &str) -> String {
 /// Every FMU the workspace registers (`[package.metadata.fmu]` in a crate manifest, read by
 /// `fmu_registry::discover`), sorted by identifier; read once per process. An empty registry
 /// is an error: a test over "every FMU" must not pass by testing none.
+///
+/// `$FMU_METADATA` names a file holding the output of `cargo metadata --no-deps
+/// --format-version 1`, read in place of running cargo: the suite cross-built for Windows or
+/// aarch64 runs under wine or qemu (scripts/cross-test.sh), where there is no cargo to run.
 pub fn registry() -> &'static [FmuCrate] {
     static REGISTRY: OnceLock<Vec<FmuCrate>> = OnceLock::new();
     REGISTRY.get_or_init(|| {
         let root = workspace_root();
-        let fmus = fmu_registry::discover(&root).unwrap_or_else(|e| panic!("the FMU registry: {e}"));
+        let fmus = match env::var_os("FMU_METADATA") {
+            Some(file) => {
+                let text = std::fs::read_to_string(&file)
+                    .unwrap_or_else(|e| panic!("FMU_METADATA: cannot read {}: {e}", Path::new(&file).display()));
+                fmu_registry::parse(&text)
+            }
+            None => fmu_registry::discover(&root),
+        };
+        let fmus = fmus.unwrap_or_else(|e| panic!("the FMU registry: {e}"));
         assert!(!fmus.is_empty(), "no crate under {} registers an FMU ([package.metadata.fmu])", root.display());
         fmus
     })
@@ -88,6 +100,22 @@ pub fn closed_loops() -> Vec<(&'static str, &'static str)> {
         .filter(|f| f.kind == Kind::Plant)
         .filter_map(|p| Some((p.identifier.as_str(), partner(p)?.identifier.as_str())))
         .collect()
+}
+
+/// A command that runs this test binary again, for the tests that hand an FMU state to another
+/// process: the binary itself, or under `$ABI_TEST_RUNNER` (an emulator such as
+/// `qemu-aarch64-static`, as cargo's target runner would be: scripts/cross-test.sh) the runner
+/// with the binary as its first argument.
+pub fn this_test_binary() -> Command {
+    let exe = env::current_exe().expect("this test binary");
+    match env::var_os("ABI_TEST_RUNNER") {
+        Some(runner) if !runner.is_empty() => {
+            let mut command = Command::new(runner);
+            command.arg(exe);
+            command
+        }
+        _ => Command::new(exe),
+    }
 }
 
 /// Where the library of `model` is: `$FMU_LIB_DIR` if set (used as is, never built); else

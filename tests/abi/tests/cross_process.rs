@@ -4,7 +4,6 @@
 //! (another model's) blobs are refused over there too. Blobs travel through temporary files.
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 use abi_tests::prelude::*;
 use fmu_framework::fmi2::ffi::*;
@@ -18,24 +17,6 @@ const REFUSED: [&str; 4] = ["truncated.bin", "corrupted.bin", "foreign.bin", "em
 
 fn job_dir(model: &str) -> PathBuf {
     std::env::temp_dir().join(format!("abi-tests-cross-process-{}-{model}", std::process::id()))
-}
-
-/// Rows as text, one per line: time and values as the hex of their bits (exact).
-fn rows_to_text(rows: &[(f64, Vec<f64>)]) -> String {
-    rows.iter()
-        .map(|(t, y)| {
-            std::iter::once(t).chain(y).map(|x| format!("{:016x}", x.to_bits())).collect::<Vec<_>>().join(" ") + "\n"
-        })
-        .collect()
-}
-
-fn rows_from_text(text: &str) -> Vec<(f64, Vec<f64>)> {
-    text.lines()
-        .map(|line| {
-            let mut values = line.split(' ').map(|h| f64::from_bits(u64::from_str_radix(h, 16).expect("hex")));
-            (values.next().expect("time"), values.collect())
-        })
-        .collect()
 }
 
 fn read(dir: &Path, name: &str) -> Vec<u8> {
@@ -78,7 +59,7 @@ fn a_state_saved_in_one_process_continues_bit_identically_in_another() {
             std::fs::write(dir.join(name), bytes).expect("write a blob");
         }
 
-        let output = Command::new(std::env::current_exe().expect("this test binary"))
+        let output = this_test_binary()
             .args(["--exact", "child_process_worker", "--ignored", "--nocapture", "--test-threads=1"])
             .env("CROSS_PROCESS_DIR", &dir)
             .env("CROSS_PROCESS_MODEL", model)
@@ -159,7 +140,7 @@ fn a_model_exchange_state_saved_in_one_process_continues_bit_identically_in_anot
         cs.initialize(DEFAULT_TOLERANCE, &[]);
         std::fs::write(dir.join("state.bin"), &blob).expect("write");
         std::fs::write(dir.join("cs.bin"), blob_now(&cs)).expect("write");
-        let output = Command::new(std::env::current_exe().expect("this test binary"))
+        let output = this_test_binary()
             .args(["--exact", "model_exchange_child_process_worker", "--ignored", "--nocapture", "--test-threads=1"])
             .env("CROSS_PROCESS_DIR", &dir)
             .env("CROSS_PROCESS_MODEL", model)

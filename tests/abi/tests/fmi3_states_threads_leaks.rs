@@ -3,13 +3,14 @@
 //! bit-identically in another instance and in another process, and a state of the other
 //! edition (another token) is refused; full instance life cycles leak nothing under valgrind
 //! (this test binary runs its own worker under valgrind; memory errors and definite leaks fail).
+#![allow(clippy::disallowed_methods)] // inputs from std's sin, the same on one platform (clippy.toml)
 
 use std::path::PathBuf;
 use std::process::Command;
 use std::sync::Barrier;
 
 use abi_tests::fmi3::{sys, Fmu3, Instance, ERROR, OK};
-use abi_tests::prelude::{models, Fmu};
+use abi_tests::prelude::{models, this_test_binary, Fmu};
 
 type Rows = Vec<Vec<u64>>;
 
@@ -147,7 +148,7 @@ fn a_state_saved_in_one_process_continues_bit_identically_in_another() {
         corrupted[middle] ^= 0x5a;
         std::fs::write(dir.join("corrupted.bin"), corrupted).expect("corrupted");
         let expected = rows_text(&run(&i, 5, 0.04, 60));
-        let output = Command::new(std::env::current_exe().expect("this test binary"))
+        let output = this_test_binary()
             .args(["--exact", "child_process_worker", "--nocapture", "--test-threads=1"])
             .env("FMI3_CROSS_PROCESS_JOB", &dir)
             .env("FMI3_CROSS_PROCESS_MODEL", model)

@@ -154,6 +154,8 @@ fn a_double_free_is_refused_without_reading_freed_memory() {
         let log = Arc::new(Log::default());
         let c = fmu.instantiate_raw(&log, c"freed-twice", fmi2CoSimulation, &fmu.guid, false);
         assert!(!c.is_null());
+        // From the free to the last use of `c`, no other test may be given its address.
+        let _no_reuse = no_new_instances();
         unsafe { (fmu.api.fmi2FreeInstance)(c) };
         // The second call is refused from the registry alone (under ASan a read of the freed
         // instance would be a heap-use-after-free report).

@@ -8,60 +8,6 @@ use std::sync::Barrier;
 use abi_tests::prelude::*;
 use fmu_framework::fmi2::ffi::*;
 
-type Rows = Vec<(f64, Vec<f64>)>;
-
-/// A closed loop of `pair`: every controller input named like a plant output is that output
-/// (a measurement), the controller's other inputs are references (the first one at
-/// 0.05·(k + 1), the others 0), every plant input named like a controller output is that
-/// output. `steps` steps of the smaller default step size; rows of (t, plant outputs and
-/// controller outputs).
-fn closed_loop(pair: (&str, &str), k: usize, steps: usize, start: Option<&Barrier>) -> Rows {
-    let (p, c) = (Fmu::load(pair.0), Fmu::load(pair.1));
-    let plant = p.instantiate(&format!("plant of loop {k}"));
-    let controller = c.instantiate(&format!("controller of loop {k}"));
-    let of = |fmu: &Fmu, name: &str, causality: &str| {
-        fmu.variables.iter().find(|v| v.name == name && v.causality == causality).map(|v| v.vr)
-    };
-    let mut measured = (Vec::new(), Vec::new());
-    let mut references = Vec::new();
-    for input in c.real_inputs() {
-        match of(p, &input.name, "output") {
-            Some(vr) => {
-                measured.0.push(vr);
-                measured.1.push(input.vr);
-            }
-            None => references.push(input.vr),
-        }
-    }
-    let commands: (Vec<u32>, Vec<u32>) =
-        p.real_inputs().iter().filter_map(|u| Some((of(c, &u.name, "output")?, u.vr))).unzip();
-    assert!(!measured.0.is_empty() && !commands.0.is_empty(), "{pair:?} are not coupled by name");
-    let reference: Vec<f64> = (0..references.len()).map(|i| if i == 0 { 0.05 * (k + 1) as f64 } else { 0.0 }).collect();
-
-    plant.initialize(DEFAULT_TOLERANCE, &[]);
-    controller.initialize(DEFAULT_TOLERANCE, &[]);
-    if let Some(barrier) = start {
-        barrier.wait(); // all loops start stepping together
-    }
-    let h = p.step_size.min(c.step_size);
-    let mut t = 0.0;
-    let mut rows = Vec::with_capacity(steps);
-    for _ in 0..steps {
-        let y = plant.get_real(&measured.0).expect("plant outputs");
-        controller.ok(controller.set_real(&measured.1, &y), "controller inputs");
-        controller.ok(controller.set_real(&references, &reference), "references");
-        let u = controller.get_real(&commands.0).expect("controller outputs");
-        plant.ok(plant.set_real(&commands.1, &u), "plant inputs");
-        controller.ok(controller.do_step(t, h), "controller fmi2DoStep");
-        plant.ok(plant.do_step(t, h), "plant fmi2DoStep");
-        t += h;
-        rows.push((t, [plant.outputs(), controller.outputs()].concat()));
-    }
-    assert!(rows.iter().all(|(_, y)| y.iter().all(|v| v.is_finite())), "{pair:?} loop {k} diverged");
-    assert!(plant.log.errors().is_empty() && controller.log.errors().is_empty());
-    rows
-}
-
 const LOOPS: usize = 8;
 
 #[test]
