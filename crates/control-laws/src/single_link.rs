@@ -50,7 +50,7 @@ impl NonlinearDamping {
 
     /// The damping modulation Γ(e) = 1 + tanh(−β e²): 1 at e = 0, towards 2 (β < 0) or 0 (β > 0).
     pub fn gamma(&self, e: f64) -> f64 {
-        1.0 + (-self.beta * e * e).tanh()
+        1.0 + libm::tanh(-self.beta * e * e)
     }
 
     pub fn command(&self, m: &Measurement, z: f64) -> Command {
@@ -172,7 +172,7 @@ mod tests {
         let c = NonlinearDamping::TABLE_2;
         let m = Measurement { theta_ref: 1.0, theta_l: 0.9, omega_m: 2.0, ..Measurement::default() };
         let e: f64 = 0.1;
-        let gamma = 1.0 + (50.553 * e * e).tanh();
+        let gamma = 1.0 + libm::tanh(50.553 * e * e);
         let expected = 11.237 * e + 5.503 * 0.3 - (-0.436 + 0.467 * gamma) * 2.0;
         let cmd = c.command(&m, 0.3);
         assert!((cmd.torque - expected).abs() < 1e-14, "{} vs {expected}", cmd.torque);

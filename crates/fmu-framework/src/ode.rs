@@ -276,7 +276,7 @@ impl Dop853 {
                 stats.rejected += 1;
                 diverging = true;
             } else if err <= 1.0 {
-                let factor = if err == 0.0 { 10.0 } else { (0.9 * err.powf(-1.0 / 8.0)).min(10.0) };
+                let factor = if err == 0.0 { 10.0 } else { (0.9 * libm::pow(err, -1.0 / 8.0)).min(10.0) };
                 let suggestion = step * factor;
                 // A step shortened to land on t1 says little about the natural step size.
                 h = if last { suggestion.max(h) } else { suggestion };
@@ -289,7 +289,7 @@ impl Dop853 {
                     stats.evaluations += 1;
                 }
             } else {
-                h = step * (0.9 * err.powf(-1.0 / 8.0)).max(0.2);
+                h = step * (0.9 * libm::pow(err, -1.0 / 8.0)).max(0.2);
                 stats.rejected += 1;
             }
             if h <= 16.0 * f64::EPSILON * t.abs().max(1e-3) {
@@ -551,6 +551,7 @@ pub fn check_face<M: Ode<N>, const N: usize>() -> Result<(), String> {
 }
 
 #[cfg(test)]
+#[allow(clippy::disallowed_methods)] // std's libm: exact solutions independent of the solver's libm
 mod tests {
     use super::*;
 

@@ -3,6 +3,7 @@
 //! enumeration. No shared library, no C pointers: each test calls the methods the C layer
 //! calls and checks the reasons they give, which is faster and more precise than going through
 //! the `.so` (tests/abi does that, for the real FMUs).
+#![allow(clippy::disallowed_methods)] // inputs from std's sin, the same on one platform (clippy.toml)
 
 use fmu_framework::decl::{depends, derivative, enumeration, input, output, parameter};
 use fmu_framework::fmi2::state_machine::Call;

@@ -46,7 +46,7 @@ impl ArmParams {
         let [l1, _] = self.l;
         let [lc1, lc2] = self.lc;
         let [i1, i2] = self.i;
-        let c2 = q[1].cos();
+        let c2 = libm::cos(q[1]);
         let m22 = m2 * lc2 * lc2 + i2;
         let m12 = m22 + m2 * l1 * lc2 * c2;
         let m11 = m1 * lc1 * lc1 + i1 + m2 * (l1 * l1 + 2.0 * l1 * lc2 * c2) + m22;
@@ -55,7 +55,7 @@ impl ArmParams {
 
     /// The Coriolis matrix C(q, q') in Christoffel form (so that Ṁ − 2C is skew-symmetric).
     pub fn coriolis_matrix(&self, q: &Vector2<f64>, dq: &Vector2<f64>) -> Matrix2<f64> {
-        let h = -self.m[1] * self.l[0] * self.lc[1] * q[1].sin();
+        let h = -self.m[1] * self.l[0] * self.lc[1] * libm::sin(q[1]);
         Matrix2::new(h * dq[1], h * (dq[0] + dq[1]), -h * dq[0], 0.0)
     }
 
@@ -72,16 +72,16 @@ impl ArmParams {
     /// The gravity torques g(q) = ∂P/∂q, with q1 from the horizontal.
     pub fn gravity(&self, q: &Vector2<f64>) -> Vector2<f64> {
         let [m1, m2] = self.m;
-        let c12 = (q[0] + q[1]).cos();
+        let c12 = libm::cos(q[0] + q[1]);
         let g2 = m2 * self.lc[1] * self.g * c12;
-        Vector2::new((m1 * self.lc[0] + m2 * self.l[0]) * self.g * q[0].cos() + g2, g2)
+        Vector2::new((m1 * self.lc[0] + m2 * self.l[0]) * self.g * libm::cos(q[0]) + g2, g2)
     }
 
     /// Potential energy P(q) (zero with both links horizontal) plus the joints' elastic energy.
     pub fn potential(&self, q: &Vector2<f64>, theta: &Vector2<f64>) -> f64 {
         let [m1, m2] = self.m;
-        let y1 = self.lc[0] * q[0].sin();
-        let y2 = self.l[0] * q[0].sin() + self.lc[1] * (q[0] + q[1]).sin();
+        let y1 = self.lc[0] * libm::sin(q[0]);
+        let y2 = self.l[0] * libm::sin(q[0]) + self.lc[1] * libm::sin(q[0] + q[1]);
         let d = q - theta;
         (m1 * y1 + m2 * y2) * self.g + 0.5 * (self.k[0] * d[0] * d[0] + self.k[1] * d[1] * d[1])
     }
@@ -126,8 +126,8 @@ impl ArmParams {
         let [_, lc2] = self.lc;
         let [k1, k2] = self.k;
         let [j1, j2] = self.j;
-        let (s2, c2) = x.q[1].sin_cos();
-        let s12 = (x.q[0] + x.q[1]).sin();
+        let (s2, c2) = libm::sincos(x.q[1]);
+        let s12 = libm::sin(x.q[0] + x.q[1]);
         let (dq1, dq2) = (x.dq[0], x.dq[1]);
         // C(q, q')q' = (−h(2q1'q2' + q2'²), h q1'²) with h = m2·l1·lc2·sin q2.
         let h = m2 * l1 * lc2 * s2;
@@ -137,7 +137,7 @@ impl ArmParams {
         let b = m2 * lc2 * self.g;
         // ∂r/∂z for z over the state (columns 0..8); r does not depend on θ' or u.
         let mut dr = [[0.0; 8]; 2];
-        dr[0][0] = a * x.q[0].sin() + b * s12 - k1;
+        dr[0][0] = a * libm::sin(x.q[0]) + b * s12 - k1;
         dr[0][1] = dh * (2.0 * dq1 * dq2 + dq2 * dq2) + b * s12;
         dr[0][2] = 2.0 * h * dq2;
         dr[0][3] = 2.0 * h * (dq1 + dq2);

@@ -35,7 +35,7 @@ impl Params {
     /// dx/dt for motor torque `tau_m` and load torque `tau_l`.
     pub fn derivatives(&self, x: &[f64; 4], tau_m: f64, tau_l: f64) -> [f64; 4] {
         let tau_s = self.shaft_torque(x);
-        let gravity = if self.m_link == 0.0 { 0.0 } else { self.gravity_torque() * x[0].sin() };
+        let gravity = if self.m_link == 0.0 { 0.0 } else { self.gravity_torque() * libm::sin(x[0]) };
         [x[1], (tau_s - gravity - tau_l) / self.j_l, x[3], (tau_m - tau_s) / self.j_m]
     }
 
@@ -43,7 +43,7 @@ impl Params {
     /// ∂ω_l'/∂θ_l as −(m·g·d/2)·cos θ_l / J_l; everything else is constant in the state.
     pub fn jacobian(&self, x: &[f64; 4]) -> ([[f64; 4]; 4], [[f64; 2]; 4]) {
         let (k, c, jl, jm) = (self.k, self.c, self.j_l, self.j_m);
-        let gravity = if self.m_link == 0.0 { 0.0 } else { self.gravity_torque() * x[0].cos() };
+        let gravity = if self.m_link == 0.0 { 0.0 } else { self.gravity_torque() * libm::cos(x[0]) };
         let a = [
             [0.0, 1.0, 0.0, 0.0],
             [-(k + gravity) / jl, -c / jl, k / jl, c / jl],
@@ -57,7 +57,7 @@ impl Params {
     /// ∂f/∂(C, m_link), the tunable parameters, exact.
     pub fn parameter_jacobian(&self, x: &[f64; 4]) -> [[f64; 2]; 4] {
         let deflection_rate = x[3] - x[1];
-        let d_gravity_d_mass = self.g * self.d_link / 2.0 * x[0].sin();
+        let d_gravity_d_mass = self.g * self.d_link / 2.0 * libm::sin(x[0]);
         [
             [0.0, 0.0],
             [deflection_rate / self.j_l, -d_gravity_d_mass / self.j_l],
@@ -76,6 +76,6 @@ impl Params {
         0.5 * self.j_l * x[1] * x[1]
             + 0.5 * self.j_m * x[3] * x[3]
             + 0.5 * self.k * (x[2] - x[0]).powi(2)
-            + self.gravity_torque() * (1.0 - x[0].cos())
+            + self.gravity_torque() * (1.0 - libm::cos(x[0]))
     }
 }

@@ -175,7 +175,7 @@ mod tests {
         // Holding torque m g d/2 sin θ at θ_l = θ: nothing moves, the shaft carries the load.
         let p = Params { m_link: 1.0, ..Params::TABLE_1 };
         let theta: f64 = 0.3;
-        let hold = p.gravity_torque() * theta.sin();
+        let hold = p.gravity_torque() * libm::sin(theta);
         let x = [theta, 0.0, theta + hold / p.k, 0.0];
         let dx = p.derivatives(&x, hold, 0.0);
         assert!(dx.iter().all(|v| v.abs() < 1e-12), "{dx:?}");

@@ -36,7 +36,7 @@ impl Profile {
             return [self.offset + self.step, 0.0, 0.0];
         }
         let w = 2.0 * std::f64::consts::PI * self.frequency;
-        let (s, c) = (w * (t - self.start_time)).sin_cos();
+        let (s, c) = libm::sincos(w * (t - self.start_time));
         [
             self.offset + self.step + self.sine * s + self.cosine * (1.0 - c),
             self.sine * w * c + self.cosine * w * s,
@@ -95,6 +95,7 @@ impl Model for Reference {
 }
 
 #[cfg(test)]
+#[allow(clippy::disallowed_methods)] // std's libm: an independent check of the reference's libm
 mod tests {
     use super::*;
     use std::f64::consts::PI;

@@ -7,6 +7,7 @@
 //! gravity) for a torque step from rest: with J = J_m + J_l and ω² = K(1/J_m + 1/J_l), the centre
 //! angle φ = τ t²/(2J) and the deflection δ = τ/(J_m ω²)·(1 − cos ωt) give
 //! θ_l = φ − (J_m/J)·δ and θ_m = φ + (J_l/J)·δ.
+#![allow(clippy::disallowed_methods)] // inputs from std's sin, the same on one platform (clippy.toml)
 
 use abi_tests::prelude::Fmu;
 use abi_tests::timing::median_ns;

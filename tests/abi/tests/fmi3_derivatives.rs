@@ -3,6 +3,7 @@
 //! Jacobian the directional derivative gives, vᵀJ, for every unknown and known of the model
 //! structure (outputs and state derivatives; states, Float64 inputs); wrong seed or
 //! sensitivity lengths are refused.
+#![allow(clippy::disallowed_methods)] // inputs from std's sin, the same on one platform (clippy.toml)
 
 use abi_tests::fmi3::sys::fmi3Status;
 use abi_tests::fmi3::{Fmu3, Instance, ERROR, OK};

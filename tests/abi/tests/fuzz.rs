@@ -37,6 +37,7 @@
 //! `FUZZ_ITERATIONS=1000000 cargo test --release -p abi-tests --test fuzz -- --nocapture`
 //! (FUZZ_SEED picks another seed; FUZZ_TRACE=1 prints every call before it is made, to find the
 //! last call before a crash).
+#![allow(clippy::disallowed_methods)] // inputs from std's sin, the same on one platform (clippy.toml)
 #![allow(non_upper_case_globals)] // the standard's constant names, used in patterns
 
 use std::collections::BTreeMap;

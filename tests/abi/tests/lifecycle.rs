@@ -1,4 +1,5 @@
 //! The whole life cycle of `FlexibleJointPlant`, driven through the C ABI as an importer does.
+#![allow(clippy::disallowed_methods)] // inputs from std's sin, the same on one platform (clippy.toml)
 
 use std::ffi::CStr;
 use std::sync::Arc;
