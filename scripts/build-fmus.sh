@@ -12,15 +12,15 @@
 # Linux libraries are linked against glibc 2.17's symbol versions (cargo-zigbuild with zig from
 # PyPI), so that the FMUs load on the older Linux hosts that FMI tools run on (RHEL 8, Ubuntu
 # 20.04, ...), not only on a glibc as new as the build machine's. The Windows DLLs are linked by
-# mingw-w64 (Debian's gcc-mingw-w64-x86-64-posix) with its C runtime static, so that they import
-# system DLLs only. The cross builds need the standard library built for their target: its
+# mingw-w64 (Debian's gcc-mingw-w64-x86-64-posix) with its runtime libraries (libgcc, winpthreads)
+# static and Windows' msvcrt.dll as the C library, so that they import system DLLs only. The cross builds need the standard library built for their target: its
 # source comes from Debian's rust-src of this exact rustc (scripts/rust-src.sh), and the stable
 # toolchain builds it with -Zbuild-std under RUSTC_BOOTSTRAP=1 (only for these cargo calls).
 # The tools are installed on first use: zig into .venv (requirements.txt), cargo-zigbuild into
 # .tools/, the linker and rust-src by scripts/bootstrap.sh --for run.
 #
 # FMU_HOST_ONLY=1 builds x86-64 Linux alone (a quick local build: the archives then lack the
-# other platforms, and dist/linux-aarch64/ is not written). FMU_NATIVE_BUILD=1 also builds with
+# other platforms, and dist/linux-aarch64/ is removed). FMU_NATIVE_BUILD=1 also builds with
 # the host's linker (the binaries then need the host's glibc).
 set -euo pipefail
 cd "$(dirname "$0")/.."

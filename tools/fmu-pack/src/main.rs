@@ -11,9 +11,10 @@
 //! `--lib-dir` holds the x86-64 Linux build (`lib<Id>.so`, default `target/release`, relative
 //! to the workspace), `--win64` the Windows x64 one (`<Id>.dll`), `--aarch64` the aarch64 Linux
 //! one (`lib<Id>.so`). Without `--win64` or `--aarch64` the archives carry only the platforms
-//! given (the aarch64 FMI 2.0 set is then not written): a quick local build. FMI 2.0 names no
-//! aarch64 platform, and fmpy and OpenModelica load `binaries/linux64/` on any 64-bit Linux,
-//! whatever its CPU, so aarch64 hosts get an FMI 2.0 set of their own (README, "Platforms").
+//! given, for a quick local build (the aarch64 FMI 2.0 set is then not written, and one of an
+//! earlier build is removed). FMI 2.0 names no aarch64 platform, and fmpy and OpenModelica load
+//! `binaries/linux64/` on any 64-bit Linux, whatever its CPU, so aarch64 hosts get an FMI 2.0
+//! set of their own (README, "Platforms").
 //! One library serves both FMI editions, so the FMI 2.0 and 3.0 archives carry the same bytes.
 //! `fmu-pack --list-packages` prints `-p <package>` for every FMU crate, for `cargo build`,
 //! and `--list-identifiers` their model identifiers. The FMUs are those the crate manifests
@@ -232,7 +233,14 @@ pre{{background:#f4f4f4;padding:0.6em}}</style></head>\n<body>\n<h1>{model}</h1>
 /// was not built and carries no binary of the host (the aarch64 FMI 2.0 set of a quick build).
 fn pack(root: &Path, builds: &Builds, fmu: &FmuCrate, edition: &Edition) -> Result<Option<PathBuf>, String> {
     let model = fmu.identifier.as_str();
+    let dist = root.join("dist").join(edition.folder);
+    let out = dist.join(format!("{model}.fmu"));
     if !edition.binaries.iter().any(|&(_, p)| p == Platform::Linux64) && builds.aarch64.is_none() {
+        // An archive of an earlier full build would now carry other binaries than dist/'s.
+        if out.exists() {
+            std::fs::remove_file(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+            eprintln!("fmu-pack: removed {} (no aarch64 build given)", out.display());
+        }
         return Ok(None);
     }
     let host = root.join(&builds.linux64).join(Platform::Linux64.library_file(model));
@@ -261,9 +269,7 @@ fn pack(root: &Path, builds: &Builds, fmu: &FmuCrate, edition: &Edition) -> Resu
     let page = documentation(model, &xml, &equations, edition.label)?;
     entries.insert("documentation/index.html".into(), (page.into_bytes(), 0o644));
 
-    let dist = root.join("dist").join(edition.folder);
     std::fs::create_dir_all(&dist).map_err(|e| e.to_string())?;
-    let out = dist.join(format!("{model}.fmu"));
     // Written beside and renamed: a reader never sees half an archive.
     let partial = dist.join(format!(".{model}.fmu.partial"));
     let file = std::fs::File::create(&partial).map_err(|e| format!("{}: {e}", partial.display()))?;
