@@ -18,9 +18,8 @@
 #      claim the shadow memory).
 #
 # What it does not cover:
-#   - ThreadSanitizer: it needs the standard library built with TSan too (-Zbuild-std, which needs
-#     the rust-src component this machine's nightly lacks); a TSan build without it reports false
-#     races in std. tests/abi/tests/threads.rs does run here, under ASan.
+#   - ThreadSanitizer: scripts/tsan.sh (the stable toolchain with an instrumented std, built from
+#     Debian's rust-src; this machine's nightly has no rust-src). threads.rs runs here too, under ASan.
 #   - MemorySanitizer: likewise needs an instrumented std. Miri is not installed.
 #   - the Python tests and the packaged .fmu files (those use the release build, not this one).
 #   - code reached only through other importers (fmpy, libcosim): see tests/python.
