@@ -22,10 +22,9 @@
 # Not run: the valgrind tests (valgrind cannot run a TSan binary), fifth_fmu.rs (it builds a
 # workspace with cargo), and the FMI 3.0 shadow fuzzer with all but 2000 iterations of the
 # Model Exchange one (single-threaded sequences: 8 min under TSan, 0 reports when last run in
-# full; ASan runs them whole). MemorySanitizer is not run: it needs every byte's producer
-# instrumented, and the FMI 2.0 header bindings the tests use (fmi-sys) compile a C logger with
-# the host's cc, which MSan cannot see into; a run reports use-of-uninitialized-value there
-# before any FMU code (scripts/tsan.sh does not try it).
+# full; ASan runs them whole). MemorySanitizer is not run, nor tried yet: it needs every byte's
+# producer instrumented, and the tests link fmi-sys's C logger, compiled by the host's gcc,
+# which cannot instrument for MSan (clang would be needed for that C file).
 # Exit status: non-zero on any test failure or ThreadSanitizer report.
 set -euo pipefail
 cd "$(dirname "$0")/.."
