@@ -9,7 +9,7 @@
 //!
 //! Everything handed over stays alive until every thread is past the round (a barrier), so no
 //! freed address can be reused for an instance of the receiving library meanwhile. Under
-//! ThreadSanitizer (scripts/sanitize.sh thread) this is the suite's heaviest concurrent use of
+//! ThreadSanitizer (scripts/tsan.sh) this is the suite's heaviest concurrent use of
 //! the live-instance registry, the per-thread latest-instance cache and the loggers.
 //! `tsan_detects_a_data_race` (ignored) is the sanitizer run's proof that it would see a race.
 #![allow(non_upper_case_globals)] // the standard's constant names
@@ -104,10 +104,10 @@ fn eight_threads_share_the_registry_and_every_foreign_pointer_is_refused() {
 }
 
 /// A deliberate data race (two threads writing one integer without synchronization), which
-/// ThreadSanitizer must report: scripts/sanitize.sh thread runs it and requires the report, so
+/// ThreadSanitizer must report: scripts/tsan.sh runs it and requires the report, so
 /// that a clean run of the suite means the instrumentation was there. Never run otherwise.
 #[test]
-#[ignore = "a deliberate data race, for scripts/sanitize.sh thread to see reported"]
+#[ignore = "a deliberate data race (undefined behaviour): only scripts/tsan.sh runs it, to see ThreadSanitizer report it"]
 fn tsan_detects_a_data_race() {
     struct Shared(*mut u64);
     // SAFETY: not sound, on purpose: both threads write through the pointer unsynchronized.
