@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # Coverage-guided fuzzing (cargo-fuzz / libFuzzer, under AddressSanitizer) of the FMUs' C ABI.
 #
-#   scripts/fuzz.sh [SECONDS] [TARGET...]    default: 60 s for each of single_link and arm2
+#   scripts/fuzz.sh [SECONDS] [TARGET...]    default: 60 s for each target:
+#     single_link, arm2   FMI 2.0 Co-Simulation of a pair (plant + controller) at once
+#     fmi2_me             FMI 2.0 Model Exchange of the plants
+#     fmi3_cs, fmi3_me    the FMI 3.0 editions, Co-Simulation of every FMU, Model Exchange of the plants
 #
 # What it does:
 #   1. installs cargo-fuzz (crates.io) into .tools/ once; needs `cargo +nightly`.
@@ -14,24 +17,27 @@
 #      ASan runtime and libFuzzer's coverage callbacks there.
 #   4. runs each target for SECONDS, one after the other, under `nice -n 10`, from
 #      fuzz/corpus/TARGET (kept between runs, not committed) and the committed seeds
-#      (fuzz/seeds), with the dictionary fuzz/fmi.dict. A finding is written to
+#      (fuzz/seeds/<driver>), with its dictionary. A finding is written to
 #      fuzz/artifacts/TARGET/ and ends the script with a failure; the panic message lists the
 #      FMI calls that led to it. Re-run one input, with its calls printed:
 #        FMU_LIB_DIR=target/fuzz/x86_64-unknown-linux-gnu/release FMU_FUZZ_TRACE=1 \
 #          fuzz/target/x86_64-unknown-linux-gnu/release/single_link FILE
 #
 # Targets: single_link (FlexibleJointPlant + FlexibleJointController) and arm2
-# (FlexibleJointArm2 + FlexibleJointArm2Controller); fuzz/src/lib.rs says what each input does
-# and which invariants are checked after every call.
-# What it does not cover: the plants' Model Exchange functions (a Model Exchange instance is only
-# instantiated and freed; the shadow is the Co-Simulation state machine), FMI 3.0 (not built),
-# concurrency (one thread), the packaged .fmu archives, and importers' own code.
+# (FlexibleJointArm2 + FlexibleJointArm2Controller), with the driver fuzz/src/fmi2_cs.rs; fmi2_me,
+# fmi3_cs and fmi3_me, whose inputs are the decisions of the test suite's shadow-model drivers
+# (tests/abi/src/drivers/, through fuzz/src/fmi2_me.rs and fmi3.rs). Each driver's module says
+# what an input does and which invariants are checked after every call. Seeds: fuzz/seeds/<driver>/;
+# dictionaries: fuzz/fmi.dict (fmi2_cs) and fuzz/choices.dict (the others); both written by
+# fuzz/examples/write_seeds.rs.
+# What it does not cover: concurrency (one thread; scripts/tsan.sh runs the threaded tests), the
+# packaged .fmu archives, and importers' own code.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 DURATION="${1:-60}"
 shift || true
 TARGETS=("$@")
-[ ${#TARGETS[@]} -gt 0 ] || TARGETS=(single_link arm2)
+[ ${#TARGETS[@]} -gt 0 ] || TARGETS=(single_link arm2 fmi2_me fmi3_cs fmi3_me)
 TRIPLE=x86_64-unknown-linux-gnu
 CARGO_FUZZ_VERSION=0.13.2
 
@@ -77,10 +83,14 @@ status=0
 for target in "${TARGETS[@]}"; do
     [ -x "$BIN_DIR/$target" ] || { echo "[fuzz] $BIN_DIR/$target was not built" >&2; exit 1; }
     mkdir -p "fuzz/corpus/$target" "fuzz/artifacts/$target"
+    case "$target" in
+        single_link | arm2) seeds=fuzz/seeds/fmi2_cs dict=fuzz/fmi.dict ;;
+        *) seeds="fuzz/seeds/$target" dict=fuzz/choices.dict ;;
+    esac
     echo "[fuzz] $target: ${DURATION} s"
     log="fuzz/artifacts/$target/last-run.log"
-    if nice -n 10 "$BIN_DIR/$target" "fuzz/corpus/$target" fuzz/seeds \
-        -dict=fuzz/fmi.dict -max_total_time="$DURATION" -timeout=30 -rss_limit_mb=4096 -max_len=4096 \
+    if nice -n 10 "$BIN_DIR/$target" "fuzz/corpus/$target" "$seeds" \
+        -dict="$dict" -max_total_time="$DURATION" -timeout=30 -rss_limit_mb=4096 -max_len=4096 \
         -print_final_stats=1 -artifact_prefix="fuzz/artifacts/$target/" >"$log" 2>&1; then
         # The last status line: executions, coverage (cov: edges, ft: features), corpus, exec/s.
         { grep -E '^#[0-9]+' "$log" | tail -1; grep -E '^stat::' "$log"; } | sed "s/^/[fuzz] $target: /" || true

@@ -43,7 +43,7 @@ gate() {
 }
 # fuzz/ is outside the workspace and builds only with nightly: rustfmt reads its sources directly.
 gate "rustfmt" cargo fmt --all --check
-gate "rustfmt (fuzz/)" rustfmt --check --edition 2021 fuzz/src/lib.rs fuzz/fuzz_targets/*.rs fuzz/examples/*.rs
+gate "rustfmt (fuzz/)" rustfmt --check --edition 2021 fuzz/src/*.rs fuzz/fuzz_targets/*.rs fuzz/examples/*.rs
 gate "clippy" cargo clippy --workspace --all-targets --quiet -- -D warnings
 gate "ruff check" .venv/bin/ruff check --quiet "${PY_FILES[@]}"
 gate "ruff format" .venv/bin/ruff format --check --quiet "${PY_FILES[@]}"

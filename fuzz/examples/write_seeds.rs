@@ -1,11 +1,22 @@
-//! Writes the seed corpus of both fuzz targets (`fuzz/seeds/`) and the dictionary (`fuzz/fmi.dict`): inputs in the driver's format
-//! (`fmu_fuzz::Input`) for an ordinary session, for the call sequences of issue 15, and for each
-//! kind of misuse, so that the fuzzer starts deep in the state machine instead of at
-//! fmi2Instantiate. Model 0 is the plant (or arm), model 1 its controller.
+//! Writes the seed corpora of the fuzz targets (`fuzz/seeds/<driver>/`) and their dictionaries
+//! (`fuzz/fmi.dict`, `fuzz/choices.dict`), so that the fuzzer starts deep in the state machines
+//! instead of at the first call:
+//! - `fmi2_cs/`, for `single_link` and `arm2`: inputs in that driver's format
+//!   (`fmu_fuzz::fmi2_cs::Input`) for an ordinary session, for the call sequences of issue 15,
+//!   and for each kind of misuse. Model 0 is the plant (or arm), model 1 its controller.
+//! - `fmi2_me/`, `fmi3_cs/`, `fmi3_me/`: the decisions of the test suite's PRNG-driven runs of
+//!   the same drivers, recorded in the byte format (`abi_tests::drivers::choices::Recorder`).
+//!   Recording runs the FMUs: from FMU_LIB_DIR, or as the ABI tests find (and build) them.
 //!
 //! `cargo run --manifest-path fuzz/Cargo.toml --example write_seeds [DIR]`
 
-use fmu_fuzz::{op, Encoder};
+use abi_tests::drivers::choices::Recorder;
+use abi_tests::drivers::fmi3::Fmi3Driver;
+use abi_tests::drivers::me::MeDriver;
+use abi_tests::fmi3::Fmu3;
+use abi_tests::prelude::{models, Fmu};
+use abi_tests::rng::Rng;
+use fmu_fuzz::fmi2_cs::{op, Encoder, SPECIAL};
 
 /// Component bytes of the driver's `target`: own instance i, the other FMU's view of instance i,
 /// NULL, a zeroed buffer, a buffer with the old component tag, an FMU state, a byte copy.
@@ -254,12 +265,57 @@ fn seeds() -> Vec<(&'static str, Vec<u8>)> {
     out
 }
 
+/// Recorded runs of the PRNG-driven drivers, `calls` calls each: per driver directory, the seeds.
+fn recorded_seeds(calls: usize) -> Vec<(&'static str, String, Vec<u8>)> {
+    let mut out = Vec::new();
+    let me_models = Fmu::model_exchange_models();
+    for seed in 1..=3u64 {
+        let mut driver = MeDriver::new(Recorder { rng: Rng(seed), bytes: Vec::new() });
+        for _ in 0..calls {
+            driver.step(&me_models);
+        }
+        driver.finish();
+        assert!(driver.violations.is_empty(), "a recorded run broke a promise: {:?}", driver.violations);
+        out.push(("fmi2_me", format!("run_{seed}"), driver.choices.bytes));
+    }
+    let fmus: Vec<Fmu3> = models().into_iter().map(|m| Fmu3::open(m, &Fmu::load(m).path)).collect();
+    for (dir, me) in [("fmi3_cs", false), ("fmi3_me", true)] {
+        let offered: Vec<&Fmu3> = fmus.iter().filter(|f| f.model_exchange || !me).collect();
+        for (k, fmu) in offered.iter().enumerate() {
+            // The first decision picks the FMU, as fmu_fuzz::fmi3::run reads it.
+            let mut choices = Recorder { rng: Rng(k as u64 + 1), bytes: Vec::new() };
+            if offered.len() > 1 {
+                choices.bytes.push(k as u8);
+            }
+            let mut driver = Fmi3Driver::new(fmu, me, choices);
+            for _ in 0..calls {
+                driver.step().expect("a recorded run keeps every promise");
+            }
+            let bytes = std::mem::take(&mut driver.choices.bytes);
+            driver.finish();
+            out.push((dir, format!("{}", fmu.model), bytes));
+        }
+    }
+    out
+}
+
+/// The dictionary of the recorded-decision targets: each special float as the raw value of
+/// `Choices::value` (decision 4, then its 8 bytes).
+fn choices_dictionary() -> String {
+    let escaped = |bytes: &[u8]| bytes.iter().map(|b| format!("\\x{b:02X}")).collect::<String>();
+    let mut text = String::from("# Written by fuzz/examples/write_seeds.rs from fmu_fuzz::fmi2_cs::SPECIAL.\n");
+    for (i, x) in SPECIAL.iter().enumerate() {
+        text += &format!("# {x:e}\nvalue_{i}=\"\\x04{}\"\n", escaped(&x.to_le_bytes()));
+    }
+    text
+}
+
 /// libFuzzer's dictionary: each special float as a raw Real of the input format (0xC0 and its
 /// 8 bytes) and as plain bytes (for blobs), the blob magic, the old component tag.
 fn dictionary() -> String {
     let escaped = |bytes: &[u8]| bytes.iter().map(|b| format!("\\x{b:02X}")).collect::<String>();
-    let mut text = String::from("# Written by fuzz/examples/write_seeds.rs from fmu_fuzz::SPECIAL.\n");
-    for (i, x) in fmu_fuzz::SPECIAL.iter().enumerate() {
+    let mut text = String::from("# Written by fuzz/examples/write_seeds.rs from fmu_fuzz::fmi2_cs::SPECIAL.\n");
+    for (i, x) in SPECIAL.iter().enumerate() {
         let raw = x.to_le_bytes();
         text += &format!("# {x:e}\nreal_{i}=\"\\xC0{}\"\nbits_{i}=\"{}\"\n", escaped(&raw), escaped(&raw));
     }
@@ -270,13 +326,16 @@ fn dictionary() -> String {
 fn main() {
     let root = env!("CARGO_MANIFEST_DIR");
     let dir = std::env::args().nth(1).unwrap_or_else(|| format!("{root}/seeds"));
-    std::fs::create_dir_all(&dir).expect("create the seed directory");
-    for (name, bytes) in seeds() {
-        let path = format!("{dir}/{name}");
+    let fmi2_cs = seeds().into_iter().map(|(name, bytes)| ("fmi2_cs", name.to_string(), bytes));
+    for (driver, name, bytes) in fmi2_cs.chain(recorded_seeds(300)) {
+        std::fs::create_dir_all(format!("{dir}/{driver}")).expect("create the seed directory");
+        let path = format!("{dir}/{driver}/{name}");
         std::fs::write(&path, &bytes).expect("write a seed");
         println!("{path}: {} bytes", bytes.len());
     }
-    let path = format!("{root}/fmi.dict");
-    std::fs::write(&path, dictionary()).expect("write the dictionary");
-    println!("{path}");
+    for (name, text) in [("fmi.dict", dictionary()), ("choices.dict", choices_dictionary())] {
+        let path = format!("{root}/{name}");
+        std::fs::write(&path, text).expect("write a dictionary");
+        println!("{path}");
+    }
 }

@@ -17,6 +17,7 @@ pub mod cells;
 pub mod closed_loop;
 pub mod cycles;
 pub mod description;
+pub mod drivers;
 pub mod fmi3;
 pub mod fmu;
 pub mod header_proof;

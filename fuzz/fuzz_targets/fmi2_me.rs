@@ -1,0 +1,7 @@
+//! FMI 2.0 Model Exchange of every FMU that serves it (the plants), loaded from their shared
+//! libraries (FMU_LIB_DIR) and driven through the C ABI by `fmu_fuzz::fmi2_me::run`.
+#![no_main]
+
+use libfuzzer_sys::fuzz_target;
+
+fuzz_target!(init: fmu_fuzz::fmi2_me::init(), |data: &[u8]| fmu_fuzz::fmi2_me::run(data));
