@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlexibleJointPlant" guid="{c6c6c74a-8c47-6f74-d842-d2dbc62ee6ac}" description="Single-link robot arm with a flexible joint: two-mass model (motor and link inertia, shaft stiffness and damping, gravity, load torque)" generationTool="fmu-framework 0.1.0 (Rust)" version="0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FlexibleJointPlant" guid="{da7ae5ec-010e-c8e4-4894-a898ec5b59a2}" description="Single-link robot arm with a flexible joint: two-mass model (motor and link inertia, shaft stiffness and damping, gravity, load torque)" generationTool="fmu-framework 0.1.0 (Rust)" version="0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="FlexibleJointPlant" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="FlexibleJointPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -67,6 +67,12 @@
     </SimpleType>
     <SimpleType name="AngularAcceleration">
       <Real quantity="AngularAcceleration" unit="rad/s2"/>
+    </SimpleType>
+    <SimpleType name="Stepping">
+      <Enumeration>
+        <Item name="ExactWhenLinear" value="1" description="Exact steps (matrix exponential) while the plant is linear (m_link = 0), DOP853 with gravity"/>
+        <Item name="Dop853" value="2" description="DOP853 at the experiment&apos;s tolerance always"/>
+      </Enumeration>
     </SimpleType>
   </TypeDefinitions>
   <LogCategories>
@@ -164,6 +170,10 @@
     <!-- index 22 -->
     <ScalarVariable name="der(omega_m)" valueReference="21" description="Time derivative of omega_m: motor acceleration" causality="local" variability="continuous" initial="calculated">
       <Real declaredType="AngularAcceleration" unit="rad/s2" derivative="6"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="stepping" valueReference="22" description="How Co-Simulation steps the plant: exactly while it is linear, or DOP853 always" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Stepping" start="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

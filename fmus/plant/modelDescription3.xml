@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FlexibleJointPlant" instantiationToken="{34090d1f-a332-e513-c7d7-8b7ef31eba24}" description="Single-link robot arm with a flexible joint: two-mass model (motor and link inertia, shaft stiffness and damping, gravity, load torque)" generationTool="fmu-framework 0.1.0 (Rust)" version="0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="FlexibleJointPlant" instantiationToken="{f86da2a4-f305-f597-ed1f-462783c42615}" description="Single-link robot arm with a flexible joint: two-mass model (motor and link inertia, shaft stiffness and damping, gravity, load torque)" generationTool="fmu-framework 0.1.0 (Rust)" version="0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="FlexibleJointPlant" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="FlexibleJointPlant" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
@@ -48,6 +48,10 @@
     <Float64Type name="Length" quantity="Length" unit="m"/>
     <Float64Type name="Acceleration" quantity="Acceleration" unit="m/s2"/>
     <Float64Type name="AngularAcceleration" quantity="AngularAcceleration" unit="rad/s2"/>
+    <EnumerationType name="Stepping">
+      <Item name="ExactWhenLinear" value="1" description="Exact steps (matrix exponential) while the plant is linear (m_link = 0), DOP853 with gravity"/>
+      <Item name="Dop853" value="2" description="DOP853 at the experiment&apos;s tolerance always"/>
+    </EnumerationType>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Errors: misuse of the FMI API, invalid values, failed steps (always logged)"/>
@@ -57,7 +61,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="2.0" tolerance="1e-10" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="22" description="Simulation time" causality="independent" variability="continuous"/>
+    <Float64 name="time" valueReference="23" description="Simulation time" causality="independent" variability="continuous"/>
     <Float64 name="tau_m" valueReference="0" description="Motor torque" causality="input" variability="continuous" declaredType="Torque" unit="N.m" start="0.0"/>
     <Float64 name="tau_l" valueReference="1" description="External load torque on the link (opposes positive link motion)" causality="input" variability="continuous" declaredType="Torque" unit="N.m" start="0.0"/>
     <Float64 name="theta_l" valueReference="2" description="Link angle" causality="output" variability="continuous" initial="calculated" declaredType="Angle" unit="rad"/>
@@ -80,6 +84,7 @@
     <Float64 name="der(omega_l)" valueReference="19" description="Time derivative of omega_l: link acceleration" causality="local" variability="continuous" initial="calculated" declaredType="AngularAcceleration" unit="rad/s2" derivative="3"/>
     <Float64 name="der(theta_m)" valueReference="20" description="Time derivative of theta_m (= omega_m)" causality="local" variability="continuous" initial="calculated" declaredType="AngularVelocity" unit="rad/s" derivative="4"/>
     <Float64 name="der(omega_m)" valueReference="21" description="Time derivative of omega_m: motor acceleration" causality="local" variability="continuous" initial="calculated" declaredType="AngularAcceleration" unit="rad/s2" derivative="5"/>
+    <Enumeration name="stepping" valueReference="22" description="How Co-Simulation steps the plant: exactly while it is linear, or DOP853 always" causality="parameter" variability="fixed" initial="exact" declaredType="Stepping" start="1"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="2" dependencies="2" dependenciesKind="constant"/>

@@ -142,6 +142,33 @@ def test_linearised_sampled_loop_verdict(name, report):
     assert (rho < 1.0) == case.stable, f"spectral radius {rho}"
 
 
+# --------------------------------------------------------------------------- exact steps
+
+# The plant steps exactly (matrix exponential) while it is linear (m_link = 0): every case but
+# the gravity one. The reference steps with scipy's expm (plant_step="exact").
+LINEAR_CASES = [n for n, c in CASES.items() if not c.plant.get("m_link")]
+EXACT_TOL = 1e-11  # rad, exact steps against the expm reference
+PATHS_TOL = 2e-11  # rad, exact steps against the forced DOP853 path
+
+
+@pytest.mark.parametrize("name", LINEAR_CASES)
+def test_exact_steps_match_the_matrix_exponential_reference(name, loop, runs, report):
+    case = CASES[name]
+    traj, _ = runs[name]
+    ref = case.reference(plant_step="exact")
+    loop.configure(plant={**case.plant, "stepping": "Dop853"}, controller=case.controller_settings())
+    forced = loop.simulate(SIGNALS[case.signal][1], HORIZON, H, gains=case.law.gains())
+    exact_error = np.abs(traj.theta_l - ref.theta_l).max()
+    dop853_error = np.abs(forced.theta_l - ref.theta_l).max()
+    paths = np.abs(traj.theta_l - forced.theta_l).max()
+    report(
+        f"max |dtheta_l| against expm: exact steps {exact_error:.2e} rad, DOP853 {dop853_error:.2e} rad; "
+        f"exact against DOP853 {paths:.2e} rad"
+    )
+    assert exact_error <= EXACT_TOL
+    assert paths <= PATHS_TOL
+
+
 def test_ppi_table2_step_settles(runs, report):
     traj, _ = runs["ppi-table2-step"]
     e = np.abs(1.0 - traj.theta_l)

@@ -7,6 +7,7 @@
 use std::ffi::CStr;
 
 use crate::logging::{Category, Logger, Num};
+use crate::lti::StepCache;
 use crate::model::{Experiment, Model, ModelError};
 use crate::ode::{Ode, Seed};
 use crate::state_blob;
@@ -77,6 +78,9 @@ pub struct Instance<M: Model> {
     /// Position in the state vector by Real value reference: of a state, and of a derivative.
     state_index: Vec<Option<u16>>,
     derivative_index: Vec<Option<u16>>,
+    /// Φ and Γ of the last exact step (`crate::lti`): derived from the model, so kept out of
+    /// `core` and of every FMU state.
+    step_cache: StepCache,
 }
 
 /// What fmi2CompletedIntegratorStep and fmi2NewDiscreteStates report: the plants have no
@@ -128,6 +132,7 @@ impl<M: Model> Instance<M> {
             integer_index: build_index(table, false),
             state_index: build_state_index(table, true),
             derivative_index: build_state_index(table, false),
+            step_cache: StepCache::default(),
         }
     }
 
@@ -409,7 +414,8 @@ impl<M: Model> Instance<M> {
             core.model.validate().map_err(|ModelError(e)| e)?;
         }
         let mut next = core.model.clone();
-        next.do_step(t, h).map_err(|ModelError(e)| format!("at t = {}, h = {}: {e}", Num(t), Num(h)))?;
+        next.do_step_cached(t, h, &mut self.step_cache)
+            .map_err(|ModelError(e)| format!("at t = {}, h = {}: {e}", Num(t), Num(h)))?;
         core.model = next;
         core.parameters_changed = false;
         core.time = end;

@@ -12,6 +12,7 @@
 pub mod boundary;
 pub mod instance;
 pub mod logging;
+pub mod lti;
 pub mod model;
 pub mod ode;
 pub mod state_blob;

@@ -114,6 +114,12 @@ pub trait Model: Default + Clone + Send + 'static {
         Ok(())
     }
 
+    /// [`Model::do_step`] with the instance's cache of exact-step matrices, which the framework
+    /// keeps outside the model's state (an ODE model's steps use it, [`crate::lti`]).
+    fn do_step_cached(&mut self, t: f64, h: f64, _cache: &mut crate::lti::StepCache) -> Result<(), ModelError> {
+        self.do_step(t, h)
+    }
+
     /// State that is not a variable (integrator memory, controller states), for FMU state
     /// serialization. Restoring it with [`Model::restore_internal`] must make the model
     /// continue bit-identically.

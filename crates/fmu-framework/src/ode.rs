@@ -1,5 +1,7 @@
-//! An explicit Runge–Kutta integrator of order 8 with embedded error estimators of orders 5
-//! and 3 (DOP853), for models that must land exactly on each communication point.
+//! The ODE face of a model, and how Co-Simulation steps it to exactly each communication
+//! point: by an explicit Runge–Kutta integrator of order 8 with embedded error estimators of
+//! orders 5 and 3 (DOP853), or, for a model that is linear at its parameters, by the exact step
+//! of [`crate::lti`].
 //!
 //! Method and coefficients: E. Hairer, S. P. Nørsett, G. Wanner, *Solving Ordinary Differential
 //! Equations I*, 2nd ed., Springer 1993, section II.10 (the tableau of their code DOP853).
@@ -7,12 +9,15 @@
 //! step factor 0.9·err^(-1/8) bounded to [0.2, 10].
 
 use crate::logging::Num;
+pub use crate::lti::Affine;
+use crate::lti::StepCache;
 use crate::model::{Experiment, Model, ModelError};
 
 /// A model whose dynamics are an ODE x' = f(t, x), with its inputs and parameters held.
 ///
 /// It is written once, here, and the framework derives the rest: Co-Simulation integrates it
-/// to exactly each communication point with DOP853 ([`step`]), and its FMU state carries the
+/// to exactly each communication point with DOP853, or steps it exactly where it is linear
+/// ([`Ode::affine`], [`step`]), and its FMU state carries the
 /// integrator's memory ([`save_internal`], [`restore_internal`]); the model's `impl Model`
 /// forwards to these helpers
 /// ([`ode_model_methods!`](crate::ode_model_methods)). `derivatives` is a pure function of the arguments and the model,
@@ -39,6 +44,13 @@ pub trait Ode<const N: usize>: Model {
     /// The exact directional derivative of the output with value reference `output` at (t, x),
     /// for the same seed; `output` is always one of the table's outputs.
     fn output_direction(&self, t: f64, x: &[f64; N], seed: &Seed<'_, N>, output: u32) -> f64;
+    /// The model as dx/dt = A·x + c over the coming step (its inputs held), when it is linear
+    /// time-invariant at its current parameters: Co-Simulation then steps it exactly
+    /// ([`crate::lti`]) instead of integrating [`Ode::derivatives`] with DOP853. `None`, the
+    /// default, for a nonlinear model.
+    fn affine(&self) -> Option<Affine<N>> {
+        None
+    }
     /// The integrator memory the model keeps for Co-Simulation.
     fn solver(&self) -> &Solver;
     fn solver_mut(&mut self) -> &mut Solver;
@@ -78,9 +90,23 @@ pub fn start<M: Ode<N>, const N: usize>(model: &mut M, experiment: &Experiment) 
     *model.solver_mut() = Solver::start(experiment, M::DEFAULT_EXPERIMENT.tolerance);
 }
 
-/// [`Model::do_step`] of an ODE: integrates from `t` to exactly `t + h`. All or nothing: on
-/// failure the state and the integrator memory stay as they were.
-pub fn step<M: Ode<N>, const N: usize>(model: &mut M, t: f64, h: f64) -> Result<(), ModelError> {
+/// [`Model::do_step`] of an ODE: from `t` to exactly `t + h`, by the exact step of
+/// [`crate::lti`] where the model is linear ([`Ode::affine`], with `cache`), else by DOP853. All
+/// or nothing: on failure the state and the integrator memory stay as they were.
+pub fn step<M: Ode<N>, const N: usize>(model: &mut M, t: f64, h: f64, cache: &mut StepCache) -> Result<(), ModelError> {
+    if let Some(affine) = model.affine() {
+        let x = cache.step(&affine, &model.state(), h);
+        if !x.iter().all(|v| v.is_finite()) {
+            return Err(format!(
+                "the exact step from t = {} by h = {} overflows floating point: use a smaller communication step",
+                Num(t),
+                Num(h)
+            )
+            .into());
+        }
+        model.set_state(x);
+        return Ok(());
+    }
     let mut x = model.state();
     let mut solver = *model.solver();
     solver.advance(|t, x| model.derivatives(t, x), t, &mut x, h)?;
@@ -100,14 +126,23 @@ pub fn restore_internal<M: Ode<N>, const N: usize>(model: &mut M, values: &[f64]
     Ok(())
 }
 
-/// The three [`Model`] methods every ODE model forwards to this module ([`step`],
+/// The four [`Model`] methods every ODE model forwards to this module ([`step`], twice,
 /// [`save_internal`], [`restore_internal`]), written once: invoke it inside the model's
 /// `impl Model` block. `N` is inferred from the model's single `Ode<N>` impl.
 #[macro_export]
 macro_rules! ode_model_methods {
     () => {
         fn do_step(&mut self, t: f64, h: f64) -> ::core::result::Result<(), $crate::ModelError> {
-            $crate::ode::step(self, t, h)
+            $crate::ode::step(self, t, h, &mut $crate::lti::StepCache::default())
+        }
+
+        fn do_step_cached(
+            &mut self,
+            t: f64,
+            h: f64,
+            cache: &mut $crate::lti::StepCache,
+        ) -> ::core::result::Result<(), $crate::ModelError> {
+            $crate::ode::step(self, t, h, cache)
         }
 
         fn save_internal(&self, out: &mut ::std::vec::Vec<f64>) {

@@ -7,12 +7,20 @@
 //! J_m ω_m' = τ_m − K(θ_m − θ_l) − C(ω_m − ω_l)
 //! ```
 
-use fmu_framework::ode::{self, Ode, Seed, Solver};
+use fmu_framework::ode::{self, Affine, Ode, Seed, Solver};
 
 pub use physics::single_link::Params;
 
 use crate::variables::vr;
 use fmu_framework::{Experiment, Model, ModelError};
+
+fmu_framework::fmi_enum! {
+    /// How Co-Simulation steps the plant (the fixed parameter `stepping`).
+    pub enum Stepping as "Stepping" {
+        ExactWhenLinear = 1 => "Exact steps (matrix exponential) while the plant is linear (m_link = 0), DOP853 with gravity",
+        Dop853 = 2 => "DOP853 at the experiment's tolerance always",
+    }
+}
 
 /// The plant FMU's model: inputs, parameters, state, and integrator memory.
 #[derive(Clone, Debug, Default)]
@@ -27,6 +35,7 @@ pub struct Plant {
     pub p: Params,
     /// Initial state (θ_l, ω_l, θ_m, ω_m).
     pub x_start: [f64; 4],
+    pub stepping: Stepping,
     solver: Solver,
 }
 
@@ -92,6 +101,15 @@ impl Ode<4> for Plant {
             vr::TAU_S => self.p.k * (s[2] - s[0]) + self.p.c * (s[3] - s[1]) + (x[3] - x[1]) * seed.of(vr::C),
             _ => unreachable!("vr {output} is not an output of the plant"),
         }
+    }
+
+    /// Without gravity the plant is linear: dx/dt = A·x + B·(τ_m, τ_l), A and B constant.
+    fn affine(&self) -> Option<Affine<4>> {
+        if self.stepping != Stepping::ExactWhenLinear || self.p.m_link != 0.0 {
+            return None;
+        }
+        let (a, b) = self.p.jacobian(&self.x);
+        Some(Affine { a, c: std::array::from_fn(|i| b[i][0] * self.tau_m + b[i][1] * self.tau_l) })
     }
 
     fn solver(&self) -> &Solver {
@@ -250,6 +268,69 @@ mod tests {
             ]
         );
         assert_eq!(b, [[0.0, 0.0], [0.0, -1.0 / jl], [0.0, 0.0], [1.0 / jm, 0.0]]);
+    }
+
+    /// The closed form of the linear plant (C = 0, no gravity) for a torque τ from rest: with
+    /// J = J_m + J_l and ω² = K(1/J_m + 1/J_l), the centre angle φ = τt²/(2J) and the deflection
+    /// δ = τ/(J_m ω²)(1 − cos ωt) give θ_l = φ − (J_m/J)δ and θ_m = φ + (J_l/J)δ.
+    fn closed_form(p: &Params, tau: f64, t: f64) -> (f64, f64) {
+        let j = p.j_m + p.j_l;
+        let w2 = p.k * (1.0 / p.j_m + 1.0 / p.j_l);
+        let phi = tau * t * t / (2.0 * j);
+        let delta = tau / (p.j_m * w2) * (1.0 - libm::cos(libm::sqrt(w2) * t));
+        (phi - p.j_m / j * delta, phi + p.j_l / j * delta)
+    }
+
+    /// Exact steps of any size land on the closed form to rounding, and DOP853 (forced) agrees.
+    #[test]
+    fn exact_steps_follow_the_closed_form_for_any_step_size() {
+        let p = Params::TABLE_1;
+        for h in [1e-4f64, 1e-3, 7.3e-3, 0.05, 0.5] {
+            let mut worst = [0.0f64; 2];
+            for (k, stepping) in [Stepping::ExactWhenLinear, Stepping::Dop853].into_iter().enumerate() {
+                let mut plant = plant_with(p, [0.0; 4]);
+                plant.stepping = stepping;
+                plant.tau_m = 0.1;
+                let mut cache = fmu_framework::lti::StepCache::default();
+                let n = (2.0 / h).round() as usize;
+                for i in 0..n {
+                    plant.do_step_cached(i as f64 * h, h, &mut cache).unwrap();
+                    let (l, m) = closed_form(&p, 0.1, (i + 1) as f64 * h);
+                    worst[k] = worst[k].max((plant.x[0] - l).abs()).max((plant.x[2] - m).abs());
+                }
+                let computed = if stepping == Stepping::ExactWhenLinear { 1 } else { 0 };
+                assert_eq!(cache.computed, computed, "Φ and Γ are computed once per (h, parameters)");
+            }
+            eprintln!("h = {h}: exact {:.2e}, DOP853 {:.2e}", worst[0], worst[1]);
+            // The angles reach 2.3 rad; measured: exact 2.4e-11 (h = 0.1 ms, 20 000 steps of
+            // about an ulp each), 3.0e-12 (1 ms), 1.4e-11 (0.5 s); DOP853 7e-12 to 1.6e-11.
+            assert!(worst[0] <= 4e-11, "exact steps of {h} s: {:.2e} rad from the closed form", worst[0]);
+            assert!(worst[1] <= 4e-11, "DOP853 steps of {h} s: {:.2e} rad from the closed form", worst[1]);
+            if h == 1e-3 {
+                assert!(worst[0] <= 5e-12, "exact steps of 1 ms: {:.2e} rad", worst[0]);
+            }
+        }
+    }
+
+    /// Gravity makes the plant nonlinear: no exact steps; so does `stepping = Dop853`.
+    #[test]
+    fn only_the_linear_plant_offers_exact_steps() {
+        let linear = plant_with(Params::TABLE_1, [0.1, 0.0, 0.0, 0.0]);
+        assert!(linear.affine().is_some());
+        let heavy = plant_with(Params { m_link: 0.2, ..Params::TABLE_1 }, [0.1, 0.0, 0.0, 0.0]);
+        assert!(heavy.affine().is_none());
+        let forced = Plant { stepping: Stepping::Dop853, ..linear.clone() };
+        assert!(forced.affine().is_none());
+        // A·x + c is the derivative, to rounding.
+        let mut driven = linear;
+        (driven.tau_m, driven.tau_l) = (0.3, -0.2);
+        driven.x = [0.4, -1.3, 0.9, 2.1];
+        let affine = driven.affine().unwrap();
+        let f = Ode::derivatives(&driven, 0.0, &driven.x);
+        for (i, fi) in f.iter().enumerate() {
+            let ax: f64 = (0..4).map(|j| affine.a[i][j] * driven.x[j]).sum::<f64>() + affine.c[i];
+            assert!((ax - fi).abs() <= 1e-12 * fi.abs().max(1.0), "row {i}: {ax} vs {fi}");
+        }
     }
 
     #[test]

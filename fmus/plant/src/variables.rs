@@ -1,13 +1,13 @@
 //! The variable table of `FlexibleJointPlant` (docs/model.md §1): the single source of the model
 //! description and of get/set.
 
-use fmu_framework::decl::{depends, derivative, input, output, parameter};
+use fmu_framework::decl::{depends, derivative, enumeration, input, output, parameter};
 use fmu_framework::field;
 use fmu_framework::quantities::*;
 use fmu_framework::Dependency::{Constant, Dependent, Fixed as FixedFactor, Tunable as TunableFactor};
 use fmu_framework::{Range, Variability::*, Variable};
 
-use crate::model::{Params, Plant};
+use crate::model::{Params, Plant, Stepping};
 
 /// Value references, in table order (Real and Integer value references are separate spaces).
 pub mod vr {
@@ -33,6 +33,7 @@ pub mod vr {
     pub const DER_OMEGA_L: u32 = 19;
     pub const DER_THETA_M: u32 = 20;
     pub const DER_OMEGA_M: u32 = 21;
+    pub const STEPPING: u32 = 22;
 }
 
 /// The table. The states are the outputs θ_l, ω_l, θ_m, ω_m; the four `der(...)` rows at the
@@ -41,7 +42,7 @@ pub mod vr {
 /// kind of the partial derivative (Plant::jacobian): K/J terms are `fixed`, C/J terms
 /// `tunable` (C can change in Event Mode), and ∂ω_l'/∂θ_l is `dependent` (gravity, cos θ_l).
 #[rustfmt::skip] // a table: one variable per row
-pub static VARIABLES: [Variable<Plant>; 22] = [
+pub static VARIABLES: [Variable<Plant>; 23] = [
     input(vr::TAU_M, "tau_m", &TORQUE, field!(tau_m), "Motor torque"),
     input(vr::TAU_L, "tau_l", &TORQUE, field!(tau_l), "External load torque on the link (opposes positive link motion)"),
     depends(output(vr::THETA_L, "theta_l", &ANGLE, field!(x[0]), &[], "Link angle"), &[vr::THETA_L], &[Constant]),
@@ -66,4 +67,5 @@ pub static VARIABLES: [Variable<Plant>; 22] = [
     depends(derivative(vr::DER_THETA_M, "der(theta_m)", &ANGULAR_VELOCITY, vr::THETA_M, field!(dx[2]), "Time derivative of theta_m (= omega_m)"), &[vr::OMEGA_M], &[Constant]),
     depends(derivative(vr::DER_OMEGA_M, "der(omega_m)", &ANGULAR_ACCELERATION, vr::OMEGA_M, field!(dx[3]), "Time derivative of omega_m: motor acceleration"), &[vr::THETA_L, vr::OMEGA_L, vr::THETA_M, vr::OMEGA_M, vr::TAU_M],
             &[FixedFactor, TunableFactor, FixedFactor, TunableFactor, FixedFactor],),
+    enumeration(vr::STEPPING, "stepping", Fixed, &Stepping::TYPE, Stepping::ExactWhenLinear.value(), field!(stepping), "How Co-Simulation steps the plant: exactly while it is linear, or DOP853 always"),
 ];

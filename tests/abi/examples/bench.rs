@@ -1,7 +1,7 @@
 //! Cost of FMI calls through the C ABI, beside the accuracy the plant reaches.
 //!
-//! `cargo run --release -p abi-tests --example bench` (loads target/release libraries;
-//! build them first with scripts/build-fmus.sh or `cargo build --release`).
+//! `cargo run --release -p abi-tests --example bench`: the libraries of `$FMU_LIB_DIR` if set,
+//! else target/release, brought up to date by cargo first (as the ABI tests find them).
 //!
 //! Accuracy is measured against the closed-form solution of the linear plant (C = 0, no
 //! gravity) for a torque step from rest: with J = J_m + J_l and ω² = K(1/J_m + 1/J_l), the centre
@@ -22,13 +22,21 @@ fn exact(t: f64, jm: f64, jl: f64, k: f64) -> (f64, f64) {
     (phi - jm / j * delta, phi + jl / j * delta)
 }
 
-fn plant_step_cost(h: f64, tolerance: Option<f64>) {
+/// How the plant steps: its `stepping` parameter (1: exact while linear, 2: DOP853).
+#[derive(Clone, Copy, PartialEq)]
+enum Stepping {
+    Exact = 1,
+    Dop853 = 2,
+}
+
+fn plant_step_cost(h: f64, tolerance: Option<f64>, stepping: Stepping) {
     let plant = Fmu::load("FlexibleJointPlant");
     let steps = (2.0 / h).round() as usize;
     let (vr_l, vr_m) = (plant.vr("theta_l"), plant.vr("theta_m"));
     let mut max_err = 0.0f64;
     let ns = median_ns(7, steps, || {
         let inst = plant.instantiate("bench");
+        inst.ok(inst.set_integer(&[plant.vr("stepping")], &[stepping as i32]), "stepping");
         inst.initialize(tolerance, &[("tau_m", TAU)]);
         max_err = 0.0;
         for k in 0..steps {
@@ -41,10 +49,12 @@ fn plant_step_cost(h: f64, tolerance: Option<f64>) {
             }
         }
     });
-    let tol = tolerance.map_or("default (1e-10)".to_string(), |t| format!("{t:e}"));
-    println!(
-        "plant fmi2DoStep  h = {h:<6} tol {tol:<16} {ns:8.0} ns/call   max angle error {max_err:.1e} rad over 2 s"
-    );
+    let how = match (stepping, tolerance) {
+        (Stepping::Exact, _) => "exact".to_string(),
+        (Stepping::Dop853, None) => "DOP853 tol 1e-10".to_string(),
+        (Stepping::Dop853, Some(t)) => format!("DOP853 tol {t:e}"),
+    };
+    println!("plant fmi2DoStep  h = {h:<6} {how:<18} {ns:8.0} ns/call   max angle error {max_err:.1e} rad over 2 s");
 }
 
 fn controller_costs() {
@@ -81,7 +91,7 @@ fn controller_costs() {
 
 /// A closed-loop step as the project's master makes it, entirely in Rust through the C ABI:
 /// the FMUs' share of a co-simulation step.
-fn closed_loop_cost() {
+fn closed_loop_cost(stepping: Stepping) {
     let (plant, ctrl) = (Fmu::load("FlexibleJointPlant"), Fmu::load("FlexibleJointController"));
     let p_out: Vec<u32> = ["theta_l", "omega_l", "theta_m", "omega_m"].iter().map(|n| plant.vr(n)).collect();
     let c_in: Vec<u32> =
@@ -90,6 +100,7 @@ fn closed_loop_cost() {
     let h = 1e-3;
     let ns = median_ns(7, 2000, || {
         let (p, c) = (plant.instantiate("plant"), ctrl.instantiate("controller"));
+        p.ok(p.set_integer(&[plant.vr("stepping")], &[stepping as i32]), "stepping");
         p.initialize(None, &[]);
         c.initialize(None, &[]);
         for k in 0..2000 {
@@ -102,8 +113,9 @@ fn closed_loop_cost() {
             c.do_step(t, h);
         }
     });
+    let how = if stepping == Stepping::Exact { "exact plant steps" } else { "DOP853 plant steps" };
     println!(
-        "closed loop (NDC, 1 rad step), all six calls of one 1 ms step: {ns:.0} ns; a 2 s run: {:.2} ms",
+        "closed loop (NDC, 1 rad step, {how}), all six calls of one 1 ms step: {ns:.0} ns; a 2 s run: {:.2} ms",
         ns * 2000.0 / 1e6
     );
 }
@@ -187,14 +199,18 @@ fn model_exchange_costs(model: &str, n: usize) {
 }
 
 fn main() {
-    if std::env::var_os("FMU_LIB_DIR").is_none() {
-        std::env::set_var("FMU_LIB_DIR", abi_tests::prelude::workspace_root().join("target/release"));
+    let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
+    println!("load average {}", load.split_whitespace().take(3).collect::<Vec<_>>().join(" "));
+    for h in [1e-3, 1e-4, 1e-2] {
+        plant_step_cost(h, None, Stepping::Exact);
+        plant_step_cost(h, None, Stepping::Dop853);
     }
-    for (h, tol) in [(1e-3, None), (1e-4, None), (1e-2, None), (1e-3, Some(1e-12)), (1e-3, Some(1e-8))] {
-        plant_step_cost(h, tol);
+    for tol in [1e-12, 1e-8] {
+        plant_step_cost(1e-3, Some(tol), Stepping::Dop853);
     }
     controller_costs();
-    closed_loop_cost();
+    closed_loop_cost(Stepping::Exact);
+    closed_loop_cost(Stepping::Dop853);
     for fmu in Fmu::model_exchange_models() {
         model_exchange_costs(&fmu.model, 200_000);
     }

@@ -75,6 +75,11 @@ impl Instance {
         }
     }
 
+    pub fn set_integer(&self, vrs: &[u32], values: &[i32]) -> fmi2Status {
+        assert_eq!(vrs.len(), values.len());
+        unsafe { (self.api().fmi2SetInteger)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) }
+    }
+
     /// Sets one Real variable by name.
     pub fn set(&self, name: &str, value: f64) -> fmi2Status {
         self.set_real(&[self.fmu.vr(name)], &[value])
