@@ -17,7 +17,7 @@ flagged ``diverged``: unstable gain sets are part of what the sliding-mode study
 The loop is cosim.GaussSeidel with the wiring cosim.ARM2, and the divergence test is its
 ``check`` on blocks of rows; as in master.ClosedLoop, ``engine="native"`` (the default) runs it in
 the Rust library of native.py and ``"python"`` in Python, with the same trajectories, stops and errors,
-and ``fmi=3`` runs the FMI 3.0 edition of the FMUs (on the Python engine).
+and ``fmi=3`` runs the FMI 3.0 edition of the FMUs (on either engine).
 """
 
 from __future__ import annotations

@@ -12,7 +12,7 @@
 FLEXJOINT_QUICK=1 makes `reproduce` use the reduced settings of --quick. --engine (or
 FLEXJOINT_ENGINE) chooses the co-simulation loop: native (default), python or auto. --fmi 3 (or
 FLEXJOINT_FMI=3; simulate, tune, stability) runs the loop on the FMI 3.0 edition of the FMUs
-(dist/fmi3/) through the Python loop, the native one driving FMI 2 only.
+(dist/fmi3/), on either loop.
 """
 
 from __future__ import annotations

@@ -17,9 +17,8 @@ Designed to grow without changing the engine:
   the system's own connectors are ``reference``, plant → controller ``measured``, controller →
   plant ``command``; a connection whose two ends are named differently is a (source,
   destination) pair.
-- the FMI 3 edition of the FMUs plugs in behind ``Slave`` (``Slave3``, fmu.py); the native
-  library is FMI 2 only, so with an FMI 3 slave the loop runs on the Python engine
-  (``engine="native"`` is refused, ``"auto"`` and the default choose ``"python"``).
+- the FMI 3 edition of the FMUs plugs in behind ``Slave`` (``Slave3``, fmu.py), on both
+  engines, and the editions mix (an FMI 2 plant with an FMI 3 controller).
 """
 
 from __future__ import annotations
@@ -32,8 +31,8 @@ from typing import Self
 
 import numpy as np
 
-from .fmu import SLAVE_CLASSES, Slave, archive_fmi, default_fmi
-from .native import FMU_ERROR, FUNCTIONS, STOPPED, NativeLoop, resolve_engine
+from .fmu import SLAVE_CLASSES, LogRecord, Slave, archive_fmi, default_fmi
+from .native import FMU_ERROR, STATUS_STEP_ENDED, STOPPED, NativeLoop, resolve_engine
 from .paths import fmu_file
 
 # A connection: (source variable, destination variable); a plain name is the same on both sides.
@@ -182,7 +181,7 @@ class GaussSeidel:
             raise ValueError("reuse must be 'state' or 'reset'")
         self.plant, self.controller = plant, controller
         self.slaves = (plant, controller)
-        self.fmi = max(slave.fmi for slave in self.slaves)  # the native engine needs every slave FMI 2
+        self.fmi = max(slave.fmi for slave in self.slaves)
         self.wiring = wiring
         self.layout = wiring.layout()
         self.reuse = reuse
@@ -347,7 +346,11 @@ class GaussSeidel:
         blocks = None if check is None else (lambda first, last: check(rows[first : last + 1], first))
         result = native.run(rows, t, np.full(n, h), blocks, every)
         if result.outcome == FMU_ERROR:
-            self._failed(rows, result.fmu, FUNCTIONS[result.function], result.status, result.point, result.time)
+            slave = self.slaves[result.fmu]
+            if result.status == STATUS_STEP_ENDED:  # logged as Slave3's own step logs it
+                slave.log.append(LogRecord(3, "master", f"{result.text}: the fixed-step loop stops here"))
+            function = slave.LOOP_FUNCTIONS[result.function]
+            self._failed(rows, result.fmu, function, result.status, result.point, result.time)
         return result.point, result.outcome == STOPPED
 
 

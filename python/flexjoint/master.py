@@ -7,8 +7,8 @@ plant, then step both FMUs from t_k to t_k + h. The plant holds τ_m over the st
 The loop itself is cosim.GaussSeidel with the wiring cosim.SINGLE_LINK; this module gives it the
 single link's reference signals and trajectory. Two engines run it, to the bit alike:
 ``"native"`` (the default, native.py) and ``"python"`` (the reference the tests compare against).
-Either FMI edition of the FMUs runs it (``fmi=2``: dist/*.fmu, ``fmi=3``: dist/fmi3/*.fmu), with the
-same numbers; the native engine drives FMI 2 only, so ``fmi=3`` runs on the Python engine.
+Either FMI edition of the FMUs runs it (``fmi=2``: dist/*.fmu, ``fmi=3``: dist/fmi3/*.fmu), on either
+engine, with the same numbers.
 """
 
 from __future__ import annotations
@@ -58,8 +58,7 @@ class ClosedLoop(CosimLoop):
     else ``"native"``. It can be changed between runs (``loop.engine = "python"``).
 
     ``fmi``: 2 or 3, the edition of the FMUs (None: ``$FLEXJOINT_FMI``, else 2) loaded from dist/ when
-    no archive is given (cosim.open_loop). With ``fmi=3`` the loop runs on the Python engine:
-    ``engine="native"`` raises NativeEngineUnsupported, ``"auto"`` and the default choose ``"python"``.
+    no archive is given (cosim.open_loop); both run on either engine.
     """
 
     def __init__(

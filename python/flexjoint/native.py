@@ -2,9 +2,10 @@
 
 fmpy keeps doing what it is for (reading the model description, loading the binary,
 instantiating, initializing, FMU states); the library only runs the fixed-step Gauss-Seidel loop
-over the components and fmi2 functions of the Slaves (``Slave.component``, ``Slave.raw``).
-Its C ABI is documented in crates/cosim-loop/include/cosim_loop.h; a wiring is a list of ops, each an
-fmi2GetReal into or an fmi2SetReal from a slice of the current row of a numpy buffer.
+over the components and C functions of the Slaves (``Slave.component``, ``Slave.raw``): fmi2GetReal,
+fmi2SetReal and fmi2DoStep of a Slave, fmi3GetFloat64, fmi3SetFloat64 and fmi3DoStep of a Slave3.
+Its C ABI is documented in crates/cosim-loop/include/cosim_loop.h; a wiring is a list of ops, each a
+get into or a set from a slice of the current row of a numpy buffer.
 
 The library is built by scripts/build-fmus.sh (and so by scripts/run.sh) into dist/. Which loop
 the masters use is their ``engine`` argument, by default ``$FLEXJOINT_ENGINE`` or ``"native"``:
@@ -13,9 +14,7 @@ the masters use is their ``engine`` argument, by default ``$FLEXJOINT_ENGINE`` o
 - ``"python"``: the Python loop of cosim.GaussSeidel (the reference the tests compare against);
 - ``"auto"``: native if the library is there, else the Python loop with a warning.
 
-The library calls fmi2 functions only. With the FMI 3.0 edition of the FMUs (``fmi=3``: fmu.Slave3)
-``"native"`` is refused (NativeEngineUnsupported), and ``"auto"`` and the default (no engine asked
-for, ``$FLEXJOINT_ENGINE`` unset) choose the Python loop, without a warning: it is the only one.
+Both FMI editions of the FMUs run on either engine, bit for bit alike.
 """
 
 from __future__ import annotations
@@ -42,19 +41,21 @@ from pathlib import Path
 
 import numpy as np
 
-from .fmu import Slave
+from .fmu import STEP_ENDED, Slave
 from .paths import DIST
 
 LIBRARY_NAME = "libcosim_loop.so"
 # Next to the package first (an installed copy), then the build output of scripts/build-fmus.sh.
 SEARCH_PATH = (Path(__file__).resolve().parent / LIBRARY_NAME, DIST / LIBRARY_NAME)
-ABI_VERSION = 1
+ABI_VERSION = 2
 ENGINES = ("native", "python", "auto")
 
 OP_GET, OP_SET = 0, 1
-FUNCTIONS = ("fmi2GetReal", "fmi2SetReal", "fmi2DoStep")  # CosimResult.function indexes this
-FN_GET_REAL, FN_SET_REAL, FN_DO_STEP = 0, 1, 2
+FN_GET_REAL, FN_SET_REAL, FN_DO_STEP = 0, 1, 2  # CosimResult.function: index into Slave.LOOP_FUNCTIONS
 COMPLETED, FMU_ERROR, STOPPED, REFUSED, INTERNAL = 0, 1, 2, -1, -2
+# COSIM_STATUS_STEP_ENDED: an fmi3DoStep that set terminateSimulation or earlyReturn; the
+# Python engine's code for the same (fmu.STEP_ENDED) is the same number.
+STATUS_STEP_ENDED = STEP_ENDED
 
 _CHECK = CFUNCTYPE(c_int, c_void_p, c_size_t, c_size_t)
 _NO_CHECK = _CHECK()  # NULL
@@ -62,10 +63,6 @@ _NO_CHECK = _CHECK()  # NULL
 
 class NativeLibraryMissing(OSError):
     """The native loop was asked for, and dist/libcosim_loop.so is not there (or does not load)."""
-
-
-class NativeEngineUnsupported(ValueError):
-    """The native loop was asked for FMUs of an FMI edition it does not drive (it calls fmi2 functions)."""
 
 
 class WiringRefused(ValueError):
@@ -83,6 +80,7 @@ class CosimFmu(Structure):
         ("n_readable", c_size_t),
         ("writable", POINTER(c_uint32)),
         ("n_writable", c_size_t),
+        ("fmi_version", c_uint32),
     ]
 
 
@@ -138,8 +136,18 @@ class CosimResult(Structure):
         return self.message.decode("utf-8", errors="replace")
 
 
+_CHOSEN: list[Path] = []  # use_library's path, searched first
+
+
 def find_library() -> Path | None:
-    return next((p for p in SEARCH_PATH if p.is_file()), None)
+    return next((p for p in (*_CHOSEN, *SEARCH_PATH) if p.is_file()), None)
+
+
+def use_library(path: str | Path) -> None:
+    """Load the library from ``path`` from now on (a Dask worker's copy of the client's build,
+    robust/evaluation.py); a loop made earlier keeps the library it has."""
+    _CHOSEN[:] = [Path(path)]
+    library.cache_clear()
 
 
 @functools.cache
@@ -175,27 +183,20 @@ def library() -> ctypes.CDLL:
     return lib
 
 
-def default_engine(fmi: int = 2) -> str:
-    """``$FLEXJOINT_ENGINE``, else native for FMI 2 FMUs and python for FMI 3 ones."""
-    return os.environ.get("FLEXJOINT_ENGINE", "") or ("native" if fmi == 2 else "python")
+def default_engine() -> str:
+    """``$FLEXJOINT_ENGINE``, else native."""
+    return os.environ.get("FLEXJOINT_ENGINE", "") or "native"
 
 
 def resolve_engine(engine: str | None, fmi: int = 2) -> str:
     """'native' or 'python' for the engine asked for (None: the default) and FMUs of FMI edition ``fmi``."""
     if fmi not in (2, 3):
         raise ValueError(f"fmi must be 2 or 3, not {fmi!r}")
-    engine = engine or default_engine(fmi)
+    engine = engine or default_engine()
     if engine not in ENGINES:
         raise ValueError(f"engine must be one of {ENGINES}, not {engine!r}")
     if engine == "python":
         return engine
-    if fmi != 2:
-        if engine == "native":
-            raise NativeEngineUnsupported(
-                f"the native co-simulation loop ({LIBRARY_NAME}) drives FMI 2 functions only: the FMI {fmi} "
-                "edition runs on the Python loop: engine='python' or 'auto' (--engine python, FLEXJOINT_ENGINE=python)"
-            )
-        return "python"  # "auto": the only loop there is for these FMUs
     try:
         library()
     except NativeLibraryMissing as error:
@@ -230,17 +231,12 @@ class NativeLoop:
     def __init__(
         self, slaves: Sequence[Slave], ops: Sequence[tuple[str, int, Sequence[str], int]], row_ops: int, row_len: int
     ):
-        editions = sorted({slave.fmi for slave in slaves} - {2})
-        if editions:
-            raise NativeEngineUnsupported(
-                f"the native co-simulation loop drives FMI 2 functions only, not FMI {editions[0]}: use engine='python'"
-            )
         self.lib = library()
         self.slaves = tuple(slaves)
         self._keep = []  # the ctypes arrays the structs point into
         self._fmus = (CosimFmu * len(self.slaves))()
         for i, slave in enumerate(self.slaves):
-            reals = [v for v in slave.description.modelVariables if v.type == "Real"]
+            reals = [v for v in slave.description.modelVariables if v.type == slave.FLOAT]
             readable = _vr_array([v.valueReference for v in reals])
             writable = _vr_array([v.valueReference for v in reals if _settable(v)])
             name = slave.name.encode()
@@ -253,7 +249,8 @@ class NativeLoop:
                 writable,
                 len(writable),
             )
-            f.get_real, f.set_real, f.do_step = (_function(slave, n) for n in FUNCTIONS)
+            f.get_real, f.set_real, f.do_step = (_function(slave, n) for n in slave.LOOP_FUNCTIONS)
+            f.fmi_version = slave.fmi
         self._ops = (CosimOp * len(ops))()
         for op, (kind, fmu, names, column) in zip(self._ops, ops, strict=True):
             if kind not in ("get", "set"):
@@ -322,5 +319,6 @@ class NativeLoop:
 
     def raise_fmu_error(self, result: CosimResult) -> None:
         """Raises the FmuError the failing FMU's Slave raises for this status (with its log)."""
-        self.slaves[result.fmu].check(FUNCTIONS[result.function], result.status)
+        slave = self.slaves[result.fmu]
+        slave.check(slave.LOOP_FUNCTIONS[result.function], result.status)
         raise AssertionError(f"status {result.status} raised no FmuError")  # pragma: no cover

@@ -4,7 +4,7 @@ engine: every closed-loop case of test_closed_loop.py (the four single-link cont
 NDC, P-PI with motor and with link velocity, SMC) and of test_native_engine.py (the arm, both
 feed-forward items, its stops and its integrator failure) gives the same trajectory to the bit;
 FMU errors name the fmi3 function; the CLI writes the same files with ``--fmi 3``; the native
-engine, which drives fmi2 functions only, refuses FMI 3 and ``auto`` falls back to Python.
+engine drives the FMI 3.0 edition too, bit for bit.
 """
 
 from __future__ import annotations
@@ -27,7 +27,7 @@ import test_native_engine as engine_cases
 from flexjoint import ClosedLoop, FmuError, Step
 from flexjoint.arm2 import Arm2Loop
 from flexjoint.fmu import STEP_ENDED, Slave, Slave3, open_slave
-from flexjoint.native import NativeEngineUnsupported, NativeLoop, resolve_engine
+from flexjoint.native import resolve_engine
 from flexjoint.paper import NDC, TABLE_2
 from flexjoint.paths import ARM2_IDS, SINGLE_LINK_IDS, fmu_file
 
@@ -234,27 +234,45 @@ def test_the_arm_feedforward_items_select_different_laws(arms):
 # --------------------------------------------------------------------------- engines and editions
 
 
-def test_the_native_engine_refuses_fmi3_and_auto_falls_back(monkeypatch, plant_fmu_path):
+def test_the_native_engine_drives_fmi3_to_the_bit(monkeypatch, links, plant_fmu_path):
+    """The native loop on the FMI 3.0 edition (fmi3GetFloat64, fmi3SetFloat64, fmi3DoStep):
+    the Python engine's trajectory on FMI 3, and so FMI 2's, bit for bit; the editions mix; "auto"
+    and the default choose it, and ``$FLEXJOINT_ENGINE`` is honoured."""
     files = fmi3_files(SINGLE_LINK_IDS)
     monkeypatch.delenv("FLEXJOINT_ENGINE", raising=False)
-    with pytest.raises(NativeEngineUnsupported, match="FMI 2 functions only.*engine='python'"):
-        ClosedLoop(*files, engine="native", fmi=3)
-    with pytest.raises(NativeEngineUnsupported):
-        Arm2Loop(*fmi3_files(ARM2_IDS), engine="native", fmi=3)
-    monkeypatch.setenv("FLEXJOINT_ENGINE", "native")
-    with pytest.raises(NativeEngineUnsupported):
-        ClosedLoop(*files)  # the archives say FMI 3
+    gains = TABLE_2[NDC]
+    links[2].configure(controller={"mode": NDC})
+    fmi2_python = links[2].simulate(Step(1.0), HORIZON, H, gains)
+    with ClosedLoop(*files, engine="native", fmi=3) as native, ClosedLoop(*files) as default:
+        assert native.engine == default.engine == "native" and native.fmi == 3
+        for loop in (native, default):
+            loop.configure(controller={"mode": NDC})
+            same_trajectory(loop.simulate(Step(1.0), HORIZON, H, gains), fmi2_python)
+        native.engine = "python"
+        same_trajectory(native.simulate(Step(1.0), HORIZON, H, gains), fmi2_python)
+    monkeypatch.setenv("FLEXJOINT_ENGINE", "python")
+    with ClosedLoop(*files) as chosen:
+        assert chosen.engine == "python"
     monkeypatch.delenv("FLEXJOINT_ENGINE")
-    with ClosedLoop(*files, engine="auto") as auto, ClosedLoop(*files) as default:
-        assert auto.engine == default.engine == "python" and auto.fmi == 3
-        with pytest.raises(NativeEngineUnsupported):
-            auto.engine = "native"
-        assert auto.engine == "python"
-        with pytest.raises(NativeEngineUnsupported):
-            NativeLoop((auto.plant, auto.controller), [], row_ops=0, row_len=8)
-    assert resolve_engine("auto", 3) == resolve_engine(None, 3) == "python"
-    with ClosedLoop(plant_fmu_path, files[1], engine="auto") as mixed:  # FMI 2 plant, FMI 3 controller
-        assert (type(mixed.plant), type(mixed.controller), mixed.engine) == (Slave, Slave3, "python")
+    assert resolve_engine("auto", 3) == resolve_engine(None, 3) == "native"
+    with ClosedLoop(plant_fmu_path, files[1], engine="native") as mixed:  # FMI 2 plant, FMI 3 controller
+        assert (type(mixed.plant), type(mixed.controller), mixed.engine) == (Slave, Slave3, "native")
+        mixed.configure(controller={"mode": NDC})
+        same_trajectory(mixed.simulate(Step(1.0), HORIZON, H, gains), fmi2_python)
+
+
+@pytest.mark.parametrize("name", list(engine_cases.ARM_CASES))
+def test_the_native_engine_drives_the_fmi3_arm_to_the_bit(name, arms):
+    settings, reference, horizon, h, gains, options = engine_cases.ARM_CASES[name]
+    runs = {}
+    for engine in ("python", "native"):
+        arms[3].engine = engine
+        arms[3].configure(**settings)
+        runs[engine] = arms[3].simulate(reference, horizon, h, gains=gains, **options)
+    arms[3].engine = "python"
+    engine_cases.same_arm_trajectory(runs["python"], runs["native"])
+    if name == "integrator-failure":
+        assert "fmi3DoStep" in runs["native"].reason
 
 
 def test_the_edition_picks_the_archives_and_a_mismatch_is_refused(monkeypatch, plant_fmu_path):
@@ -262,7 +280,7 @@ def test_the_edition_picks_the_archives_and_a_mismatch_is_refused(monkeypatch, p
     monkeypatch.setenv("FLEXJOINT_FMI", "3")
     with ClosedLoop() as loop:  # dist/fmi3/ by default
         assert loop.fmi == 3 and loop.plant.path == fmu_file(SINGLE_LINK_IDS[0], 3)
-        assert loop.engine == "python"
+        assert loop.engine == "native"
     monkeypatch.delenv("FLEXJOINT_FMI")
     with Arm2Loop(engine="python", fmi=3) as arm:
         assert arm.arm.path == fmu_file(ARM2_IDS[0], 3) and arm.controller.path == fmu_file(ARM2_IDS[1], 3)
@@ -307,11 +325,12 @@ def test_cli_simulate_fmi3_writes_what_fmi2_writes(tmp_path):
     assert row["stability"]["long_run"] is not None
     header, *lines = outputs["3"][1].decode().splitlines()
     assert header.startswith("t,theta_ref") and len(lines) == 4001
-    # without --engine the FMI 3 edition runs on the Python loop; --engine native is refused
-    default = cli("simulate", "--fmi", "3", "--long-factor", "0", "--csv", str(tmp_path / "d.csv"))
-    assert default.returncode == 0, default.stderr
-    refused = cli("simulate", "--fmi", "3", "--engine", "native")
-    assert refused.returncode == 1 and "drives FMI 2 functions only" in refused.stderr
+    # --engine native (the default) writes the same
+    native = tmp_path / "native.csv"
+    args = ("simulate", "--controller", "ppi", "--experiment", "sine", "--long-factor", "2")
+    done = cli(*args, "--engine", "native", "--fmi", "3", "--csv", str(native))
+    assert done.returncode == 0, done.stderr
+    assert (done.stdout, native.read_bytes()) == outputs["3"]
 
 
 def test_cli_tune_fmi3_makes_the_same_evaluations(tmp_path):

@@ -241,3 +241,31 @@ def test_local_cluster_with_other_batches_equals_serial(serial):
     assert result["executor"]["local_cluster"] and result["executor"]["workers"] == 2
     assert result["executor"]["address"].startswith("tcp://127.0.0.1:")
     _same_files(tmp / "serial", tmp / "local")
+
+
+def test_the_workers_get_the_native_library_with_the_fmus(monkeypatch, plant_fmu_path, controller_fmu_path):
+    """A worker without the project's build loads the client's native loop library, shipped in
+    the bundle like the FMUs; ``auto`` is ``$FLEXJOINT_ENGINE`` when the client sets it."""
+    from flexjoint import native
+    from flexjoint.robust import evaluation
+
+    monkeypatch.delenv("FLEXJOINT_ENGINE", raising=False)
+    bundle = evaluation.FmuBundle.from_files(plant_fmu_path, controller_fmu_path)
+    assert bundle.engine == "auto" and bundle.native == native.find_library().read_bytes()
+    # This process as such a worker: no library of its own, no bundle written yet.
+    monkeypatch.setattr(native, "SEARCH_PATH", ())
+    monkeypatch.setattr(native, "_CHOSEN", [])
+    monkeypatch.setattr(evaluation, "_FILES", {})
+    native.library.cache_clear()
+    try:
+        assert native.find_library() is None and evaluation.resolve_engine("auto") == "python"
+        plant, _ = evaluation._fmu_files(bundle)
+        assert native.find_library() == plant.parent / native.LIBRARY_NAME
+        assert evaluation.resolve_engine("auto") == "native"
+    finally:
+        native.library.cache_clear()
+    monkeypatch.setenv("FLEXJOINT_ENGINE", "python")
+    chosen = evaluation.FmuBundle.from_files(plant_fmu_path, controller_fmu_path)
+    assert (chosen.engine, chosen.native) == ("python", b"")
+    explicit = evaluation.FmuBundle.from_files(plant_fmu_path, controller_fmu_path, "native")
+    assert explicit.engine == "native" and explicit.native == bundle.native

@@ -1,16 +1,20 @@
-/* The C ABI of libcosim_loop (crate cosim-loop), version 1.
+/* The C ABI of libcosim_loop (crate cosim-loop), version 2.
  *
- * A fixed-step Gauss-Seidel loop over FMI 2.0 Co-Simulation instances that the caller has
- * loaded, instantiated and initialized. At every communication point t_k, k = 0 .. n_rows-1:
- *   1. ops[0 .. row_ops-1] in order: fmi2GetReal into / fmi2SetReal from row k's columns
+ * A fixed-step Gauss-Seidel loop over FMI 2.0 and FMI 3.0 Co-Simulation instances that the
+ * caller has loaded, instantiated and initialized (FMI 3.0: without Event Mode). At every
+ * communication point t_k, k = 0 .. n_rows-1:
+ *   1. ops[0 .. row_ops-1] in order: a get (fmi2GetReal, fmi3GetFloat64) into / a set
+ *      (fmi2SetReal, fmi3SetFloat64) from row k's columns
  *      [column, column + n) (connections: a get of the source, then a set of the destination
  *      from the same columns; master signals: columns the caller filled in before the run);
  *   2. if check != NULL and check_every rows are unchecked, or k is the last point:
  *      check(check_user, first_unchecked, k); non-zero stops the loop (COSIM_STOPPED);
- *   3. unless k is the last point: ops[row_ops ..] in order, then
- *      fmi2DoStep(component, times[k], steps[k], fmi2True) of every FMU in index order.
- * A status above fmi2Warning stops the loop (COSIM_FMU_ERROR: fmu, function, status, point,
- * time). Inconsistent arguments are refused before any FMU function is called (COSIM_REFUSED,
+ *   3. unless k is the last point: ops[row_ops ..] in order, then the step of every FMU in
+ *      index order: fmi2DoStep(component, times[k], steps[k], fmi2True), or fmi3DoStep(instance,
+ *      times[k], steps[k], true, ...).
+ * A status above Warning stops the loop (COSIM_FMU_ERROR: fmu, function, status, point, time),
+ * and so does an fmi3DoStep that sets terminateSimulation or earlyReturn (status
+ * COSIM_STATUS_STEP_ENDED). Inconsistent arguments are refused before any FMU function is called (COSIM_REFUSED,
  * with a message). The library allocates nothing the caller must free and keeps no state.
  */
 #ifndef COSIM_LOOP_H
@@ -19,7 +23,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#define COSIM_ABI_VERSION 1
+#define COSIM_ABI_VERSION 2
 
 /* CosimOp.kind */
 #define COSIM_OP_GET 0
@@ -34,22 +38,27 @@
 #define COSIM_STOPPED 2
 #define COSIM_REFUSED (-1)
 #define COSIM_INTERNAL (-2) /* a defect of the library (a caught panic) */
+/* CosimResult.status of an fmi3DoStep that set terminateSimulation or earlyReturn */
+#define COSIM_STATUS_STEP_ENDED 0x100
 
 typedef int (*cosim_get_real)(void *component, const uint32_t *vr, size_t nvr, double *value);
 typedef int (*cosim_set_real)(void *component, const uint32_t *vr, size_t nvr, const double *value);
 typedef int (*cosim_do_step)(void *component, double t, double h, int noSetFMUStatePriorToCurrentPoint);
 typedef int (*cosim_check)(void *user, size_t first, size_t last);
 
+/* For fmi_version 3 the three functions are fmi3GetFloat64, fmi3SetFloat64 and fmi3DoStep,
+ * cast to the types of the fields; the library casts them back before calling them. */
 typedef struct {
     const char *name;           /* for messages; NULL or NUL-terminated */
-    void *component;            /* fmi2Component, not NULL */
-    cosim_get_real get_real;    /* the FMU's fmi2GetReal, not NULL */
-    cosim_set_real set_real;    /* fmi2SetReal, not NULL */
-    cosim_do_step do_step;      /* fmi2DoStep, not NULL */
+    void *component;            /* fmi2Component or fmi3Instance, not NULL */
+    cosim_get_real get_real;    /* the FMU's fmi2GetReal (or fmi3GetFloat64), not NULL */
+    cosim_set_real set_real;    /* fmi2SetReal (or fmi3SetFloat64), not NULL */
+    cosim_do_step do_step;      /* fmi2DoStep (or fmi3DoStep), not NULL */
     const uint32_t *readable;   /* value references a get may name (the Real variables) */
     size_t n_readable;
     const uint32_t *writable;   /* value references a set may name (Real inputs, tunable parameters) */
     size_t n_writable;
+    uint32_t fmi_version;       /* 2 or 3 */
 } CosimFmu;
 
 typedef struct {

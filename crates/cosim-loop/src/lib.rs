@@ -1,9 +1,11 @@
-//! A fixed-step Gauss-Seidel co-simulation loop over FMI 2.0 Co-Simulation instances that
-//! another program has loaded, instantiated and initialized (the Python master, through fmpy).
+//! A fixed-step Gauss-Seidel co-simulation loop over FMI 2.0 and FMI 3.0 Co-Simulation
+//! instances that another program has loaded, instantiated and initialized (the Python master,
+//! through fmpy).
 //!
-//! The caller hands over, per FMU, its component and three of its C functions (`fmi2GetReal`,
-//! `fmi2SetReal`, `fmi2DoStep`), and a list of *ops*: each one an `fmi2GetReal` into, or an
-//! `fmi2SetReal` from, a contiguous slice of the current row of the caller's buffer. A
+//! The caller hands over, per FMU, its FMI version, its component or instance and three of its C
+//! functions (`fmi2GetReal`, `fmi2SetReal`, `fmi2DoStep`, or `fmi3GetFloat64`,
+//! `fmi3SetFloat64`, `fmi3DoStep`), and a list of *ops*: each one a get into, or a set from, a
+//! contiguous slice of the current row of the caller's buffer. The two versions mix freely. A
 //! connection is a get of the source into some columns followed by a set of the destination from
 //! the same columns; master-supplied signals are columns the caller filled before the run. At
 //! every communication point t_k:
@@ -11,11 +13,15 @@
 //! 1. the first `row_ops` ops, in order (they fill row k);
 //! 2. if a check callback is given, and `check_every` rows are unchecked or k is the last point:
 //!    `check(user, first_unchecked, k)`; non-zero stops the loop;
-//! 3. at the last point, nothing more; otherwise the remaining ops in order, then
-//!    `fmi2DoStep(component, times[k], steps[k], fmi2True)` of every FMU in index order.
+//! 3. at the last point, nothing more; otherwise the remaining ops in order, then the step
+//!    from times[k] by steps[k] of every FMU in index order: `fmi2DoStep(.., fmi2True)`, or
+//!    `fmi3DoStep(.., noSetFMUStatePriorToCurrentPoint = true, ..)`.
 //!
-//! Any status above fmi2Warning stops the loop and is reported (which FMU, which function, the
-//! status, the point and its time). The crate knows nothing of any particular model.
+//! Any status above Warning stops the loop and is reported (which FMU, which function, the
+//! status, the point and its time), and so does an fmi3DoStep that sets terminateSimulation or
+//! earlyReturn (status [`STATUS_STEP_ENDED`]: a fixed-step loop cannot go on from there;
+//! eventHandlingNeeded is not looked at, the instances being made without Event Mode). The crate
+//! knows nothing of any particular model.
 //!
 //! Before the loop starts, [`cosim_run`] checks everything it is given: pointers, counts, that
 //! every op's columns lie in a row, that every value reference is one the caller declared
@@ -28,8 +34,9 @@
 use std::ffi::{c_char, c_int, c_void, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-/// Version of the C ABI below; [`cosim_abi_version`] returns it.
-pub const ABI_VERSION: u32 = 1;
+/// Version of the C ABI below; [`cosim_abi_version`] returns it. 2: FMI 3.0 instances
+/// (`CosimFmu.fmi_version`).
+pub const ABI_VERSION: u32 = 2;
 
 /// `fmi2GetRealTYPE`.
 pub type GetRealFn = unsafe extern "C" fn(component: *mut c_void, vr: *const u32, nvr: usize, value: *mut f64) -> c_int;
@@ -39,6 +46,28 @@ pub type SetRealFn =
 /// `fmi2DoStepTYPE`.
 pub type DoStepFn =
     unsafe extern "C" fn(component: *mut c_void, t: f64, h: f64, no_set_fmu_state_prior: c_int) -> c_int;
+/// `fmi3GetFloat64TYPE`.
+pub type GetFloat64Fn =
+    unsafe extern "C" fn(instance: *mut c_void, vr: *const u32, nvr: usize, values: *mut f64, n_values: usize) -> c_int;
+/// `fmi3SetFloat64TYPE`.
+pub type SetFloat64Fn = unsafe extern "C" fn(
+    instance: *mut c_void,
+    vr: *const u32,
+    nvr: usize,
+    values: *const f64,
+    n_values: usize,
+) -> c_int;
+/// `fmi3DoStepTYPE` (fmi3Boolean is C's bool).
+pub type DoStep3Fn = unsafe extern "C" fn(
+    instance: *mut c_void,
+    t: f64,
+    h: f64,
+    no_set_fmu_state_prior: bool,
+    event_handling_needed: *mut bool,
+    terminate_simulation: *mut bool,
+    early_return: *mut bool,
+    last_successful_time: *mut f64,
+) -> c_int;
 /// The caller's check: rows `first..=last` are complete; return 0 to go on, anything else to stop.
 pub type CheckFn = unsafe extern "C" fn(user: *mut c_void, first: usize, last: usize) -> c_int;
 
@@ -63,6 +92,11 @@ pub const OUTCOME_REFUSED: i32 = -1;
 /// A defect of this library (a caught panic); `message` says where.
 pub const OUTCOME_INTERNAL: i32 = -2;
 
+/// `CosimResult.status` of an fmi3DoStep that answered OK or Warning but set
+/// terminateSimulation or earlyReturn (outcome [`OUTCOME_FMU_ERROR`]).
+pub const STATUS_STEP_ENDED: c_int = 0x100;
+
+/// fmi2Warning and fmi3Warning: a status above it stops the loop.
 const FMI2_WARNING: c_int = 1;
 const FMI2_TRUE: c_int = 1;
 const MESSAGE_LEN: usize = 256;
@@ -73,9 +107,13 @@ const MESSAGE_LEN: usize = 256;
 pub struct CosimFmu {
     /// For messages: NULL or a NUL-terminated string.
     pub name: *const c_char,
+    /// The fmi2Component, or the fmi3Instance.
     pub component: *mut c_void,
+    /// fmi2GetReal; for FMI 3.0 fmi3GetFloat64 (of type [`GetFloat64Fn`]) cast to this type.
     pub get_real: Option<GetRealFn>,
+    /// fmi2SetReal; for FMI 3.0 fmi3SetFloat64 ([`SetFloat64Fn`]), cast.
     pub set_real: Option<SetRealFn>,
+    /// fmi2DoStep; for FMI 3.0 fmi3DoStep ([`DoStep3Fn`]), cast.
     pub do_step: Option<DoStepFn>,
     /// The value references an op may read (the FMU's Real variables).
     pub readable: *const u32,
@@ -83,6 +121,8 @@ pub struct CosimFmu {
     /// The value references an op may write (its Real inputs and tunable parameters).
     pub writable: *const u32,
     pub n_writable: usize,
+    /// 2 or 3: which FMI version the instance and the three functions are of.
+    pub fmi_version: u32,
 }
 
 /// One FMI call of a communication point on a slice of the current row.
@@ -231,12 +271,27 @@ pub unsafe extern "C" fn cosim_run(wiring: *const CosimWiring, run: *const Cosim
 
 // ---- checked views of the arguments -----------------------------------------------------------
 
+/// The three functions of a communication point, as the FMU's version declares them.
+enum Calls {
+    Fmi2 { get: GetRealFn, set: SetRealFn, step: DoStepFn },
+    Fmi3 { get: GetFloat64Fn, set: SetFloat64Fn, step: DoStep3Fn },
+}
+
 struct Fmu {
     name: String,
     component: *mut c_void,
-    get_real: GetRealFn,
-    set_real: SetRealFn,
-    do_step: DoStepFn,
+    calls: Calls,
+}
+
+impl Fmu {
+    /// The names of the get, set and step functions, for messages.
+    fn function_name(&self, function: u32) -> &'static str {
+        let names = match self.calls {
+            Calls::Fmi2 { .. } => ["fmi2GetReal", "fmi2SetReal", "fmi2DoStep"],
+            Calls::Fmi3 { .. } => ["fmi3GetFloat64", "fmi3SetFloat64", "fmi3DoStep"],
+        };
+        names[function as usize]
+    }
 }
 
 #[derive(Clone, Copy, PartialEq)]
@@ -328,14 +383,34 @@ impl<'a> Plan<'a> {
             if f.component.is_null() {
                 return Err(format!("{name}: the component is NULL"));
             }
-            let (Some(get_real), Some(set_real), Some(do_step)) = (f.get_real, f.set_real, f.do_step) else {
-                return Err(format!("{name}: fmi2GetReal, fmi2SetReal and fmi2DoStep must all be given"));
+            let functions = match f.fmi_version {
+                2 => "fmi2GetReal, fmi2SetReal and fmi2DoStep",
+                3 => "fmi3GetFloat64, fmi3SetFloat64 and fmi3DoStep",
+                other => return Err(format!("{name}: FMI version {other} (2 or 3)")),
+            };
+            let (Some(get), Some(set), Some(step)) = (f.get_real, f.set_real, f.do_step) else {
+                return Err(format!("{name}: {functions} must all be given"));
+            };
+            let calls = if f.fmi_version == 2 {
+                Calls::Fmi2 { get, set, step }
+            } else {
+                // SAFETY: for an FMI 3.0 instance the caller passes fmi3GetFloat64, fmi3SetFloat64
+                // and fmi3DoStep in these fields (the contract of `CosimFmu`): the transmutes give
+                // the pointers back the types of the functions they point to; all function
+                // pointers have one size.
+                unsafe {
+                    Calls::Fmi3 {
+                        get: std::mem::transmute::<GetRealFn, GetFloat64Fn>(get),
+                        set: std::mem::transmute::<SetRealFn, SetFloat64Fn>(set),
+                        step: std::mem::transmute::<DoStepFn, DoStep3Fn>(step),
+                    }
+                }
             };
             // SAFETY: the caller guarantees these arrays and counts.
             readable.push(unsafe { slice(f.readable, f.n_readable, &format!("{name}: readable"))? });
             // SAFETY: as above.
             writable.push(unsafe { slice(f.writable, f.n_writable, &format!("{name}: writable"))? });
-            fmus.push(Fmu { name, component: f.component, get_real, set_real, do_step });
+            fmus.push(Fmu { name, component: f.component, calls });
         }
         if w.row_len == 0 {
             return Err("the wiring's row length is 0".into());
@@ -356,7 +431,7 @@ impl<'a> Plan<'a> {
             let Some(f) = fmus.get(fmu) else {
                 return Err(format!("op {j}: FMU index {fmu} but the wiring has {} FMUs", fmus.len()));
             };
-            let function = if kind == Kind::Get { "fmi2GetReal" } else { "fmi2SetReal" };
+            let function = f.function_name(if kind == Kind::Get { FN_GET_REAL } else { FN_SET_REAL });
             let what = format!("op {j} ({function} on {})", f.name);
             if op.n == 0 {
                 return Err(format!("{what}: no value reference"));
@@ -458,8 +533,22 @@ impl<'a> Plan<'a> {
             }
             let (t, h) = (self.times[k], self.steps[k]);
             for (i, f) in self.fmus.iter().enumerate() {
-                // SAFETY: the caller's fmi2DoStep of this live component (contract of cosim_run).
-                let status = unsafe { (f.do_step)(f.component, t, h, FMI2_TRUE) };
+                let status = match f.calls {
+                    // SAFETY: the caller's fmi2DoStep of this live component (contract of cosim_run).
+                    Calls::Fmi2 { step, .. } => unsafe { step(f.component, t, h, FMI2_TRUE) },
+                    Calls::Fmi3 { step, .. } => {
+                        let (mut event, mut terminate, mut early, mut last) = (false, false, false, t);
+                        // SAFETY: the caller's fmi3DoStep of this live instance, with valid pointers
+                        // to locals for its four outputs.
+                        let status =
+                            unsafe { step(f.component, t, h, true, &mut event, &mut terminate, &mut early, &mut last) };
+                        if status <= FMI2_WARNING && (terminate || early) {
+                            STATUS_STEP_ENDED
+                        } else {
+                            status
+                        }
+                    }
+                };
                 if status > FMI2_WARNING {
                     return self.failure(i, FN_DO_STEP, status, k);
                 }
@@ -474,12 +563,14 @@ impl<'a> Plan<'a> {
             let f = &self.fmus[op.fmu];
             // SAFETY: column + n <= row_len (checked in `new`), so the slice lies in row k.
             let values = unsafe { row.add(op.column) };
-            let status = match op.kind {
-                // SAFETY: the caller's fmi2GetReal of this live component, n value references and
-                // room for n doubles.
-                Kind::Get => unsafe { (f.get_real)(f.component, op.vrs.as_ptr(), op.vrs.len(), values) },
-                // SAFETY: as above, fmi2SetReal reading n doubles.
-                Kind::Set => unsafe { (f.set_real)(f.component, op.vrs.as_ptr(), op.vrs.len(), values) },
+            let (vrs, n) = (op.vrs.as_ptr(), op.vrs.len());
+            // SAFETY (each arm): the caller's get or set of this live component or instance, n
+            // value references and room for (or a supply of) n doubles.
+            let status = match (op.kind, &f.calls) {
+                (Kind::Get, Calls::Fmi2 { get, .. }) => unsafe { get(f.component, vrs, n, values) },
+                (Kind::Set, Calls::Fmi2 { set, .. }) => unsafe { set(f.component, vrs, n, values) },
+                (Kind::Get, Calls::Fmi3 { get, .. }) => unsafe { get(f.component, vrs, n, values, n) },
+                (Kind::Set, Calls::Fmi3 { set, .. }) => unsafe { set(f.component, vrs, n, values, n) },
             };
             if status > FMI2_WARNING {
                 let function = if op.kind == Kind::Get { FN_GET_REAL } else { FN_SET_REAL };
@@ -494,10 +585,15 @@ impl<'a> Plan<'a> {
     }
 
     fn failure(&self, fmu: usize, function: u32, status: c_int, k: usize) -> CosimResult {
-        let name = ["fmi2GetReal", "fmi2SetReal", "fmi2DoStep"][function as usize];
+        let f = &self.fmus[fmu];
+        let name = f.function_name(function);
         let result = CosimResult { fmu: fmu as u32, function, status, ..self.stopped(OUTCOME_FMU_ERROR, k) };
-        let text =
-            format!("{}: {name} returned status {status} at t = {} (point {k})", self.fmus[fmu].name, result.time);
+        let what = if status == STATUS_STEP_ENDED {
+            "set terminateSimulation or earlyReturn".to_string()
+        } else {
+            format!("returned status {status}")
+        };
+        let text = format!("{}: {name} {what} at t = {} (point {k})", f.name, result.time);
         result.with_message(&text)
     }
 }

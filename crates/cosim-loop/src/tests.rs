@@ -124,6 +124,64 @@ fn c_fmu(name: &CString, m: &mut Mock) -> CosimFmu {
         n_readable: readable.len(),
         writable: writable.as_ptr(),
         n_writable: writable.len(),
+        fmi_version: 2,
+    }
+}
+
+// ---- the same mocks behind FMI 3.0 signatures ------------------------------------------------
+
+unsafe extern "C" fn get_float64(c: *mut c_void, vr: *const u32, nvr: usize, value: *mut f64, n: usize) -> c_int {
+    if n != nvr {
+        return 3; // as fmi3GetFloat64 of a scalar-only FMU answers a wrong nValues
+    }
+    // SAFETY: as in get_real.
+    unsafe { get_real(c, vr, nvr, value) }
+}
+
+unsafe extern "C" fn set_float64(c: *mut c_void, vr: *const u32, nvr: usize, value: *const f64, n: usize) -> c_int {
+    if n != nvr {
+        return 3;
+    }
+    // SAFETY: as in get_real.
+    unsafe { set_real(c, vr, nvr, value) }
+}
+
+/// fmi3DoStep of the mock; a mock whose `get_status` is 7 sets terminateSimulation.
+#[allow(clippy::too_many_arguments)] // fmi3DoStep's signature
+unsafe extern "C" fn do_step3(
+    c: *mut c_void,
+    t: f64,
+    h: f64,
+    no_prior: bool,
+    event: *mut bool,
+    terminate: *mut bool,
+    early: *mut bool,
+    last: *mut f64,
+) -> c_int {
+    // SAFETY: as in get_real; the loop passes valid pointers for the four outputs.
+    unsafe {
+        let status = do_step(c, t, h, c_int::from(no_prior));
+        *event = false;
+        *terminate = mock(c).get_status == 7;
+        *early = false;
+        *last = t + h;
+        status
+    }
+}
+
+/// The FMI 3.0 view of a mock: the same instance, its functions of FMI 3.0 signatures cast to
+/// the fields' types as a C caller casts them.
+fn c_fmu3(name: &CString, m: &mut Mock) -> CosimFmu {
+    // SAFETY: the transmutes only retype the pointers for the struct; the library casts them
+    // back before calling (that is what is tested).
+    unsafe {
+        CosimFmu {
+            get_real: Some(std::mem::transmute::<GetFloat64Fn, GetRealFn>(get_float64)),
+            set_real: Some(std::mem::transmute::<SetFloat64Fn, SetRealFn>(set_float64)),
+            do_step: Some(std::mem::transmute::<DoStep3Fn, DoStepFn>(do_step3)),
+            fmi_version: 3,
+            ..c_fmu(name, m)
+        }
     }
 }
 
@@ -504,7 +562,7 @@ fn long_messages_are_cut_at_a_character_boundary() {
 fn the_abi_reports_its_version_and_struct_sizes() {
     assert_eq!(cosim_abi_version(), ABI_VERSION);
     let word = std::mem::size_of::<usize>();
-    assert_eq!(cosim_struct_size(0), 9 * word);
+    assert_eq!(cosim_struct_size(0), 10 * word);
     assert_eq!(cosim_struct_size(1), 8 + 3 * word);
     assert_eq!(cosim_struct_size(2), 6 * word);
     assert_eq!(cosim_struct_size(3), 10 * word);
@@ -575,4 +633,69 @@ fn three_fmus_step_in_index_order_and_errors_name_the_third() {
         let (row, next) = (&rows[4 * k..4 * k + 4], &rows[4 * k + 4..4 * k + 8]);
         assert_eq!(next[3], row[3] + 0.1 * row[1]);
     }
+}
+
+// ---- FMI 3.0 ---------------------------------------------------------------------------------
+
+/// The standard loop with either FMU or both behind FMI 3.0 signatures: the same rows, bit for bit.
+#[test]
+fn fmi3_instances_run_the_same_loop_to_the_bit() {
+    let expected = by_hand(40, 0.01);
+    for (plant3, ctrl3) in [(true, false), (false, true), (true, true)] {
+        let mut s = Setup::new(40, 0.01);
+        let fmus = [
+            if plant3 { c_fmu3(&s.names[0], &mut s.plant) } else { c_fmu(&s.names[0], &mut s.plant) },
+            if ctrl3 { c_fmu3(&s.names[1], &mut s.ctrl) } else { c_fmu(&s.names[1], &mut s.ctrl) },
+        ];
+        let ops = standard_ops();
+        let wiring =
+            CosimWiring { fmus: fmus.as_ptr(), n_fmus: 2, ops: ops.as_ptr(), n_ops: 4, row_ops: 3, row_len: 3 };
+        let (times, steps) = (s.times.clone(), s.steps.clone());
+        let result = call(&wiring, &run_of(&mut s.rows, 3, &times, &steps));
+        assert_eq!(result.outcome, OUTCOME_COMPLETED, "{}", result.message());
+        assert!(s.rows.iter().zip(&expected).all(|(a, b)| a.to_bits() == b.to_bits()), "{plant3} {ctrl3}");
+        assert!(s.plant.calls().contains(&"step(0, 0.01, 1)".to_string()), "noSetFMUStatePriorToCurrentPoint");
+    }
+}
+
+#[test]
+fn an_fmi3_step_that_ends_the_simulation_stops_the_loop() {
+    let mut s = Setup::new(10, 0.1);
+    let fmus = [c_fmu(&s.names[0], &mut s.plant), c_fmu3(&s.names[1], &mut s.ctrl)];
+    // The check at row 2 makes the controller's next fmi3DoStep set terminateSimulation.
+    let ops = standard_ops();
+    let wiring = CosimWiring { fmus: fmus.as_ptr(), n_fmus: 2, ops: ops.as_ptr(), n_ops: 4, row_ops: 3, row_len: 3 };
+    let (times, steps) = (s.times.clone(), s.steps.clone());
+    let ctrl: *mut Mock = &mut *s.ctrl;
+    unsafe extern "C" fn at_row_2(user: *mut c_void, _first: usize, last: usize) -> c_int {
+        if last == 2 {
+            // SAFETY: the test's controller mock, alive for the run; the loop calls no FMU
+            // function during the check.
+            unsafe { (*user.cast::<Mock>()).get_status = 7 };
+        }
+        0
+    }
+    let mut run = run_of(&mut s.rows, 3, &times, &steps);
+    (run.check, run.check_user, run.check_every) = (Some(at_row_2 as CheckFn), ctrl.cast(), 1);
+    let result = call(&wiring, &run);
+    assert_eq!((result.outcome, result.fmu, result.function), (OUTCOME_FMU_ERROR, 1, FN_DO_STEP));
+    assert_eq!((result.status, result.point), (STATUS_STEP_ENDED, 2));
+    assert!(
+        result.message().starts_with("FMU 1 'controller': fmi3DoStep set terminateSimulation or earlyReturn"),
+        "{}",
+        result.message()
+    );
+}
+
+#[test]
+fn an_unknown_fmi_version_is_refused() {
+    let mut s = Setup::new(3, 0.1);
+    let fmus = [CosimFmu { fmi_version: 1, ..c_fmu(&s.names[0], &mut s.plant) }, c_fmu(&s.names[1], &mut s.ctrl)];
+    let ops = standard_ops();
+    let wiring = CosimWiring { fmus: fmus.as_ptr(), n_fmus: 2, ops: ops.as_ptr(), n_ops: 4, row_ops: 3, row_len: 3 };
+    let (times, steps) = (s.times.clone(), s.steps.clone());
+    let result = call(&wiring, &run_of(&mut s.rows, 3, &times, &steps));
+    assert_eq!(result.outcome, OUTCOME_REFUSED);
+    assert!(result.message().contains("FMI version 1 (2 or 3)"), "{}", result.message());
+    assert!(s.plant.calls().is_empty() && s.ctrl.calls().is_empty());
 }

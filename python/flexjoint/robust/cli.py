@@ -52,7 +52,8 @@ def _common(p: argparse.ArgumentParser) -> None:
         "--engine",
         choices=("auto", "native", "python"),
         default="auto",
-        help="co-simulation loop on the workers (default auto: native where its library is built)",
+        help="co-simulation loop on the workers (default auto: $FLEXJOINT_ENGINE if set, else native "
+        "where its library, shipped to the workers with the FMUs, loads)",
     )
     g.add_argument("--connect-timeout", type=float, default=10.0, help="s to reach --scheduler (default 10)")
     g = p.add_argument_group("output")

@@ -68,20 +68,31 @@ class FmuBundle:
     plant: bytes = field(repr=False)
     controller_name: str
     controller: bytes = field(repr=False)
-    engine: str = "auto"  # "auto": the native loop where its library is on the worker, else Python
+    engine: str = "auto"  # "auto": the native loop where its library loads on the worker, else Python
+    # The client's native loop library (dist/libcosim_loop.so), shipped like the FMUs; b"": none built.
+    native: bytes = field(default=b"", repr=False)
 
     @classmethod
     def from_files(cls, plant: str | Path, controller: str | Path, engine: str = "auto") -> FmuBundle:
+        """The bundle of two FMU files. ``engine="auto"`` is ``$FLEXJOINT_ENGINE`` when it is set
+        here, on the client (the workers' environment may differ), else "auto"."""
         plant, controller = Path(plant), Path(controller)
         for p in (plant, controller):
             if not p.is_file():
                 raise FileNotFoundError(f"{p}: no such FMU (build them with scripts/build-fmus.sh)")
-        return cls(plant.name, plant.read_bytes(), controller.name, controller.read_bytes(), engine)
+        if engine == "auto":
+            engine = os.environ.get("FLEXJOINT_ENGINE", "") or "auto"
+        from ..native import find_library
+
+        library = find_library() if engine != "python" else None
+        native = library.read_bytes() if library is not None else b""
+        return cls(plant.name, plant.read_bytes(), controller.name, controller.read_bytes(), engine, native)
 
     @property
     def digest(self) -> str:
         h = hashlib.sha256(self.plant)
         h.update(self.controller)
+        h.update(self.native)
         return h.hexdigest()[:16]
 
 
@@ -131,6 +142,12 @@ def _fmu_files(bundle: FmuBundle) -> tuple[Path, Path]:
             plant, controller = folder / bundle.plant_name, folder / bundle.controller_name
             plant.write_bytes(bundle.plant)
             controller.write_bytes(bundle.controller)
+            if bundle.native:
+                from ..native import LIBRARY_NAME, use_library
+
+                library = folder / LIBRARY_NAME
+                library.write_bytes(bundle.native)
+                use_library(library)
             _FILES[bundle.digest] = (plant, controller)
             # The linear verdicts take the plant's Jacobian from the FMU: this process's copy.
             set_plant_fmu(plant)
@@ -145,10 +162,14 @@ def resolve_engine(engine: str) -> str | None:
         return None
     if engine == "auto":
         try:
-            from ..native import find_library
+            from ..native import NativeLibraryMissing, library
         except ImportError:
             return "python"
-        return "native" if find_library() is not None else "python"
+        try:
+            library()
+        except NativeLibraryMissing:
+            return "python"
+        return "native"
     return engine
 
 
