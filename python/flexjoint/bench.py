@@ -2,9 +2,10 @@
 
 ``benchmark``: one closed-loop evaluation with each reuse strategy, and fmi2Reset vs restoring a
 state (part of the report). ``compare``: the same 2 s evaluation (2000 steps at h = 1 ms) through
-the native engine, the Python engine, the all-Rust loop of the ABI benchmark and libcosim, in one
-run on one machine, and optionally the whole reproduction with each engine
-(``python -m flexjoint bench``).
+the native engine on FMI 2 and FMI 3, the Python engine on both, the all-Rust loop of the ABI
+benchmark and libcosim, with the plant's exact steps and with DOP853 forced, in one run on one
+machine with its load average, and optionally the whole reproduction with each engine and each
+stepping (``python -m flexjoint bench``).
 """
 
 from __future__ import annotations
@@ -70,38 +71,49 @@ def benchmark(
 # ---- the same evaluation four ways --------------------------------------------------------
 
 
+# The loops timed side by side: (engine, FMI edition, plant stepping).
+VARIANTS = {
+    "native": ("native", 2, "ExactWhenLinear"),
+    "native_dop853": ("native", 2, "Dop853"),
+    "native_fmi3": ("native", 3, "ExactWhenLinear"),
+    "python": ("python", 2, "ExactWhenLinear"),
+    "python_fmi3": ("python", 3, "ExactWhenLinear"),
+}
+
+
 def _engines(reps: int, horizon: float, h: float) -> dict:
-    """ms per run through each engine, interleaved; two cases: the paper's (NDC, Table 2, 1 rad
-    step) and the ABI benchmark's (the controller's default gains, θ_ref = 1)."""
+    """ms per run through each loop of VARIANTS, interleaved; two cases: the paper's (NDC,
+    Table 2, 1 rad step) and the ABI benchmark's (the controller's default gains, θ_ref = 1)."""
     cases = {"paper": TABLE_2[NDC], "abi_bench": None}
-    loops = {engine: ClosedLoop(engine=engine) for engine in ("native", "python")}
-    times = {(case, engine): [] for case in cases for engine in loops}
+    loops = {name: ClosedLoop(engine=engine, fmi=fmi) for name, (engine, fmi, _) in VARIANTS.items()}
+    times = {(case, name): [] for case in cases for name in loops}
     try:
-        for loop in loops.values():
-            loop.configure(controller={"mode": NDC})
+        for name, loop in loops.items():
+            loop.configure(plant={"stepping": VARIANTS[name][2]}, controller={"mode": NDC})
             for gains in cases.values():
                 loop.simulate(Step(1.0), horizon, h, gains)  # warm up
         for _ in range(reps):
             for case, gains in cases.items():
-                for engine, loop in loops.items():
-                    times[case, engine].append(
+                for name, loop in loops.items():
+                    times[case, name].append(
                         _time(lambda loop=loop, gains=gains: loop.simulate(Step(1.0), horizon, h, gains))
                     )
     finally:
         for loop in loops.values():
             loop.close()
     out = {}
-    for (case, engine), ts in times.items():
-        out[f"{case}_{engine}_ms"] = 1e3 * statistics.median(ts)
-        out[f"{case}_{engine}_ms_min"] = 1e3 * min(ts)
+    for (case, name), ts in times.items():
+        out[f"{case}_{name}_ms"] = 1e3 * statistics.median(ts)
+        out[f"{case}_{name}_ms_min"] = 1e3 * min(ts)
     return out
 
 
 def _rust_abi_bench(timeout: float = 1800) -> dict:
-    """`cargo run --release -p abi-tests --example bench` on the binaries packaged in dist/
-    (extracted under the names the harness loads); its closed-loop line: 2000 steps, all six calls."""
+    """`cargo run --release -p abi-tests --example bench` on the binaries packaged in dist/ (every
+    FMU's, extracted under the names the harness loads); its closed-loop lines (2000 steps, all six
+    calls), with exact and with DOP853 plant steps."""
     with tempfile.TemporaryDirectory() as lib_dir:
-        for fmu in (PLANT_FMU, CONTROLLER_FMU):
+        for fmu in sorted(PLANT_FMU.parent.glob("*.fmu")):
             model = fmu.stem
             with zipfile.ZipFile(fmu) as z:
                 Path(lib_dir, f"lib{model}.so").write_bytes(z.read(f"binaries/linux64/{model}.so"))
@@ -117,11 +129,24 @@ def _rust_abi_bench(timeout: float = 1800) -> dict:
             )
         except (OSError, subprocess.TimeoutExpired) as error:
             return {"rust_error": str(error)}
-    found = re.search(r"closed loop .*?: (\d+) ns; a 2 s run: ([\d.]+) ms", done.stdout)
-    if done.returncode != 0 or not found:
+    found = {
+        how: re.search(rf"closed loop \(.*?{how} plant steps\).*?: (\d+) ns; a 2 s run", done.stdout)
+        for how in ("exact", "DOP853")
+    }
+    if done.returncode != 0 or not all(found.values()):
         return {"rust_error": f"exit {done.returncode}: {(done.stderr or done.stdout)[-500:]}"}
     # the ms figure is printed to 2 decimals: from the ns per step instead
-    return {"rust_ns_per_step": float(found[1]), "rust_ms": float(found[1]) * 2000 / 1e6, "rust_command": " ".join(cmd)}
+    ns = {how: float(m[1]) for how, m in found.items()}
+    step = re.search(r"plant fmi2DoStep\s+h = 0.001\s+exact\s+(\d+) ns/call", done.stdout)
+    dop853 = re.search(r"plant fmi2DoStep\s+h = 0.001\s+DOP853 tol 1e-10\s+(\d+) ns/call", done.stdout)
+    return {
+        "rust_ns_per_step": ns["exact"],
+        "rust_ms": ns["exact"] * 2000 / 1e6,
+        "rust_dop853_ms": ns["DOP853"] * 2000 / 1e6,
+        "plant_step_exact_ns": float(step[1]) if step else None,
+        "plant_step_dop853_ns": float(dop853[1]) if dop853 else None,
+        "rust_command": " ".join(cmd),
+    }
 
 
 def _libcosim(reps: int, n: int = 2000, step_ns: int = 1_000_000) -> dict:
@@ -162,15 +187,16 @@ def _libcosim(reps: int, n: int = 2000, step_ns: int = 1_000_000) -> dict:
     return {"libcosim_ms": 1e3 * statistics.median(times), "libcosim_ms_min": 1e3 * min(times)}
 
 
-def _reproduction(engine: str) -> float:
-    """Wall time of `python -m flexjoint reproduce` (the main command without the build) with an engine."""
+def _reproduction(engine: str, stepping: str = "ExactWhenLinear") -> float:
+    """Wall time of `python -m flexjoint reproduce` (the main command's reproduction) with an engine
+    and the plant's stepping."""
     with tempfile.TemporaryDirectory() as out:
         t0 = time.perf_counter()
         subprocess.run(
             [sys.executable, "-m", "flexjoint", "reproduce", "--out", out, "--quiet"],
             cwd=ROOT,
             check=True,
-            env={**os.environ, "FLEXJOINT_ENGINE": engine},
+            env={**os.environ, "FLEXJOINT_ENGINE": engine, "FLEXJOINT_STEPPING": stepping},
             stdout=subprocess.DEVNULL,
         )
         return time.perf_counter() - t0
@@ -226,9 +252,11 @@ def compare(
     if libcosim:
         out.update(_libcosim(max(3, reps // 4), out["steps"], int(round(h * 1e9))))
     out["python_over_native"] = out["paper_python_ms"] / out["paper_native_ms"]
+    out["dop853_over_exact_native"] = out["paper_native_dop853_ms"] / out["paper_native_ms"]
     if "libcosim_ms" in out:
         out["libcosim_over_native"] = out["libcosim_ms"] / out["abi_bench_native_ms"]
     if reproduction:
-        for engine in ("native", "python"):
-            out[f"reproduction_{engine}_s"] = _reproduction(engine)
+        for name, (engine, _, stepping) in VARIANTS.items():
+            if name in ("native", "native_dop853", "python"):
+                out[f"reproduction_{name}_s"] = _reproduction(engine, stepping)
     return out

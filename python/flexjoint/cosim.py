@@ -24,6 +24,7 @@ Designed to grow without changing the engine:
 from __future__ import annotations
 
 import ctypes
+import os
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -34,6 +35,18 @@ import numpy as np
 from .fmu import SLAVE_CLASSES, LogRecord, Slave, archive_fmi, default_fmi
 from .native import FMU_ERROR, STATUS_STEP_ENDED, STOPPED, NativeLoop, resolve_engine
 from .paths import fmu_file
+
+# $FLEXJOINT_STEPPING: the plant's `stepping` (ExactWhenLinear, Dop853) where a configuration does
+# not name it, for a plant that has the parameter (the single link); read where the loop runs.
+STEPPING_ENV = "FLEXJOINT_STEPPING"
+
+
+def plant_stepping(plant: dict) -> str:
+    """How the single-link plant steps with these parameters (its defaults and $FLEXJOINT_STEPPING
+    for the rest): "exact" (the matrix exponential, while it is linear: m_link = 0) or "DOP853"."""
+    stepping = plant.get("stepping", os.environ.get(STEPPING_ENV) or "ExactWhenLinear")
+    return "exact" if stepping in ("ExactWhenLinear", 1) and not plant.get("m_link", 0.0) else "DOP853"
+
 
 # A connection: (source variable, destination variable); a plain name is the same on both sides.
 Connection = tuple[str, str]
@@ -210,7 +223,9 @@ class GaussSeidel:
     ) -> None:
         """Initializes both FMUs with these parameters (and the plant's integrator tolerance) and
         stores their states at t = 0 for the runs that follow."""
-        self._fixed = (dict(plant or {}), dict(controller or {}), tolerance)
+        stepping = os.environ.get(STEPPING_ENV)
+        defaults = {"stepping": stepping} if stepping and "stepping" in self.plant.variables else {}
+        self._fixed = ({**defaults, **(plant or {})}, dict(controller or {}), tolerance)
         if self._states is not None:
             self.plant.free_state(self._states[0])
             self.controller.free_state(self._states[1])

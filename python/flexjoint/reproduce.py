@@ -16,6 +16,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from .cosim import plant_stepping
 from .experiments import Experiment, simulate
 from .fmu import FmuError
 from .metrics import metrics
@@ -67,6 +68,7 @@ def evaluate(controller: str, gains: dict, exp: Experiment, long_factor: float |
         "stable": verdict.stable,
         "stability": verdict.to_dict(),
         "settings": exp.describe(),
+        "plant_stepping": plant_stepping(exp.plant),
         "run_error": failure,
     }
     return row, columns

@@ -37,16 +37,18 @@ def run_plant(
     values: Mapping[str, float] = {},
     tolerance: float | None = None,
     instance_name: str = "plant",
+    integers: Mapping[str, int] = {},
 ) -> PlantRun:
     """Simulate n_steps communication steps of size step_size from t = 0.
 
-    `values` (parameters and inputs, by name) are set with fmi2SetReal in initialization mode;
+    `values` (parameters and inputs, by name) are set with fmi2SetReal in initialization mode,
+    `integers` (enumerations: the plant's `stepping`) with fmi2SetInteger;
     inputs stay constant. `tolerance=None` calls fmi2SetupExperiment with toleranceDefined =
     false, so the FMU uses its default. Communication points are t_k = k * step_size (computed,
     not accumulated); outputs are read at t_0 (after initialization) and after every step.
     """
     vr = value_references(model_description)
-    missing = [name for name in list(values) + list(OUTPUT_NAMES) if name not in vr]
+    missing = [name for name in list(values) + list(integers) + list(OUTPUT_NAMES) if name not in vr]
     if missing:
         raise KeyError(f"variables not in modelDescription.xml: {missing}")
     out_vrs = [vr[name] for name in OUTPUT_NAMES]
@@ -68,6 +70,8 @@ def run_plant(
         if values:
             names = list(values)
             fmu.setReal([vr[name] for name in names], [float(values[name]) for name in names])
+        if integers:
+            fmu.setInteger([vr[name] for name in integers], [int(v) for v in integers.values()])
         fmu.exitInitializationMode()
         data[0] = fmu.getReal(out_vrs)
         for k in range(n_steps):

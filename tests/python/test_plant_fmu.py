@@ -237,18 +237,25 @@ def test_setup_experiment_tolerance_is_honoured(plant_model_description, plant_u
     Large communication steps (0.1 s, ~2 periods of the 18.6 Hz mode) so that the integrator's
     own step control, not the communication grid, limits its step size. Errors against the exact
     closed-form solution of the linear case, normalised by the accuracy budget (1e-8 rad, 1e-6 rad/s).
+    The linear plant steps exactly by default: DOP853 is forced (stepping = Dop853, 2) for this,
+    and the exact steps are checked to be the same for every tolerance.
     """
     values = ACCURACY_CASES["linear"]
     h = 0.1
     n = int(round(T_END / h))
     p = params_for(values)
 
-    def error(tolerance):
-        run = run_plant(plant_model_description, plant_unzip_dir, h, n, values, tolerance=tolerance)
+    def error(tolerance, stepping=2):
+        run = run_plant(
+            plant_model_description, plant_unzip_dir, h, n, values, tolerance=tolerance, integers={"stepping": stepping}
+        )
         states = run.states()
         assert np.all(np.isfinite(states))
         a, v = max_errors(states, ref.linear_closed_form(run.times, p, tau_m=TAU_STEP))
         return a, v, max(a / ANGLE_TOL, v / VELOCITY_TOL)
+
+    exact = {tol: error(tol, stepping=1) for tol in (None, 1e-4, 1e-12)}
+    assert len(set(exact.values())) == 1 and exact[None][2] <= 0.01, f"exact steps: {exact}"
 
     a_def, v_def, e_def = error(None)
     a_loose, v_loose, e_loose = error(1e-4)

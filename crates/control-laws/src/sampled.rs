@@ -59,14 +59,18 @@ impl<L: Law> Sampled<L> {
         self.tau_m = single_link::saturate(self.command().torque, self.tau_max);
     }
 
+    /// Forward Euler of the integrator over h; all or nothing (a non-finite result is refused
+    /// and leaves the state as it was).
     pub fn do_step(&mut self, h: f64) -> Result<(), ModelError> {
         let command = self.command();
+        let mut next = self.integral;
         if single_link::integrates(&command, self.tau_max) {
-            self.integral += h * command.integrand;
+            next += h * command.integrand;
         }
-        if !self.integral.is_finite() {
+        if !next.is_finite() {
             return Err("the integrator state is no longer finite".into());
         }
+        self.integral = next;
         Ok(())
     }
 
@@ -104,6 +108,7 @@ macro_rules! sampled_controller {
         impl $crate::__fmu::Model for $model {
             const NAME: &'static str = $name;
             const DESCRIPTION: &'static str = $description;
+            const STEP_IS_ALL_OR_NOTHING: bool = true; // Sampled::do_step
 
             fn variables() -> &'static [$crate::__fmu::Variable<Self>] {
                 &$table

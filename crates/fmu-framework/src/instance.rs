@@ -388,7 +388,8 @@ impl<M: Model> Instance<M> {
     // ---- stepping ------------------------------------------------------------------------
 
     /// fmi2DoStep. All or nothing: the model steps a copy of itself, which replaces it only on
-    /// success, so a failed step leaves the instance exactly as it was (and its state
+    /// success (or, when its step is all or nothing itself, `Model::STEP_IS_ALL_OR_NOTHING`, in
+    /// place), so a failed step leaves the instance exactly as it was (and its state
     /// serializable), apart from the error phase the C layer then sets.
     pub fn do_step(&mut self, t: f64, h: f64) -> CallResult {
         let core = &mut self.core;
@@ -413,10 +414,14 @@ impl<M: Model> Instance<M> {
         if core.parameters_changed {
             core.model.validate().map_err(|ModelError(e)| e)?;
         }
-        let mut next = core.model.clone();
-        next.do_step_cached(t, h, &mut self.step_cache)
-            .map_err(|ModelError(e)| format!("at t = {}, h = {}: {e}", Num(t), Num(h)))?;
-        core.model = next;
+        let failed = |ModelError(e)| format!("at t = {}, h = {}: {e}", Num(t), Num(h));
+        if M::STEP_IS_ALL_OR_NOTHING {
+            core.model.do_step_cached(t, h, &mut self.step_cache).map_err(failed)?;
+        } else {
+            let mut next = core.model.clone();
+            next.do_step_cached(t, h, &mut self.step_cache).map_err(failed)?;
+            core.model = next;
+        }
         core.parameters_changed = false;
         core.time = end;
         core.outputs_stale = true;

@@ -114,6 +114,11 @@ pub trait Model: Default + Clone + Send + 'static {
         Ok(())
     }
 
+    /// True if [`Model::do_step_cached`] changes nothing when it fails (an ODE model's step is
+    /// computed aside and committed on success, [`crate::ode::step`]): the framework then steps
+    /// the model in place instead of stepping a copy that replaces it on success.
+    const STEP_IS_ALL_OR_NOTHING: bool = false;
+
     /// [`Model::do_step`] with the instance's cache of exact-step matrices, which the framework
     /// keeps outside the model's state (an ODE model's steps use it, [`crate::lti`]).
     fn do_step_cached(&mut self, t: f64, h: f64, _cache: &mut crate::lti::StepCache) -> Result<(), ModelError> {

@@ -127,11 +127,13 @@ pub fn restore_internal<M: Ode<N>, const N: usize>(model: &mut M, values: &[f64]
 }
 
 /// The four [`Model`] methods every ODE model forwards to this module ([`step`], twice,
-/// [`save_internal`], [`restore_internal`]), written once: invoke it inside the model's
+/// [`save_internal`], [`restore_internal`]), and that its step is all or nothing, written once: invoke it inside the model's
 /// `impl Model` block. `N` is inferred from the model's single `Ode<N>` impl.
 #[macro_export]
 macro_rules! ode_model_methods {
     () => {
+        const STEP_IS_ALL_OR_NOTHING: bool = true;
+
         fn do_step(&mut self, t: f64, h: f64) -> ::core::result::Result<(), $crate::ModelError> {
             $crate::ode::step(self, t, h, &mut $crate::lti::StepCache::default())
         }
@@ -230,6 +232,12 @@ impl Solver {
     }
 }
 
+/// err^(-1/8) for err > 0, by three square roots: IEEE 754 rounds sqrt correctly, so it is the
+/// same on every platform (as libm's pow is), and a fraction of pow's cost.
+fn inverse_eighth_root(err: f64) -> f64 {
+    1.0 / err.sqrt().sqrt().sqrt()
+}
+
 /// Most attempts one call may make before it gives up (a step-size collapse).
 const MAX_ATTEMPTS: u32 = 100_000;
 
@@ -311,7 +319,7 @@ impl Dop853 {
                 stats.rejected += 1;
                 diverging = true;
             } else if err <= 1.0 {
-                let factor = if err == 0.0 { 10.0 } else { (0.9 * libm::pow(err, -1.0 / 8.0)).min(10.0) };
+                let factor = if err == 0.0 { 10.0 } else { (0.9 * inverse_eighth_root(err)).min(10.0) };
                 let suggestion = step * factor;
                 // A step shortened to land on t1 says little about the natural step size.
                 h = if last { suggestion.max(h) } else { suggestion };
@@ -324,7 +332,7 @@ impl Dop853 {
                     stats.evaluations += 1;
                 }
             } else {
-                h = step * (0.9 * libm::pow(err, -1.0 / 8.0)).max(0.2);
+                h = step * (0.9 * inverse_eighth_root(err)).max(0.2);
                 stats.rejected += 1;
             }
             if h <= 16.0 * f64::EPSILON * t.abs().max(1e-3) {

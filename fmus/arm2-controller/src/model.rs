@@ -59,6 +59,7 @@ impl Arm2Controller {
 
 impl Model for Arm2Controller {
     const NAME: &'static str = "FlexibleJointArm2Controller";
+    const STEP_IS_ALL_OR_NOTHING: bool = true; // no state: Model's do_step does nothing
     const DESCRIPTION: &'static str =
         "Variable-structure (sliding-mode) controller with PD feedback and fast-mode damping for a two-link arm with elastic joints";
     const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment { step_size: 1e-4, ..DefaultExperiment::STANDARD };

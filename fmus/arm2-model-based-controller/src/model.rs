@@ -27,6 +27,7 @@ impl Default for Arm2ModelBasedController {
 
 impl Model for Arm2ModelBasedController {
     const NAME: &'static str = "FlexibleJointArm2ModelBasedController";
+    const STEP_IS_ALL_OR_NOTHING: bool = true; // no state: Model's do_step does nothing
     const DESCRIPTION: &'static str = "Variable-structure (sliding-mode) controller with PD feedback, fast-mode damping and the nominal-model term for a two-link arm with elastic joints";
     const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment { step_size: 1e-4, ..DefaultExperiment::STANDARD };
 

@@ -46,6 +46,7 @@ impl Controller {
 
 impl Model for Controller {
     const NAME: &'static str = "FlexibleJointController";
+    const STEP_IS_ALL_OR_NOTHING: bool = true; // do_step below
     const DESCRIPTION: &'static str = "Sampled-data position controller for a flexible-joint arm: nonlinear damping (PI + nonlinear motor-velocity feedback), cascaded P-PI, or sliding mode";
 
     fn variables() -> &'static [fmu_framework::Variable<Self>] {
@@ -61,14 +62,18 @@ impl Model for Controller {
         self.tau_m = laws::saturate(self.command().torque, self.tau_max);
     }
 
+    /// Forward Euler of the integrator over h; all or nothing (a non-finite result is refused
+    /// and leaves the state as it was).
     fn do_step(&mut self, _t: f64, h: f64) -> Result<(), ModelError> {
         let command = self.command();
+        let mut next = self.integral;
         if laws::integrates(&command, self.tau_max) {
-            self.integral += h * command.integrand;
+            next += h * command.integrand;
         }
-        if !self.integral.is_finite() {
+        if !next.is_finite() {
             return Err("the integrator state is no longer finite".into());
         }
+        self.integral = next;
         Ok(())
     }
 

@@ -108,8 +108,13 @@ impl Ode<4> for Plant {
         if self.stepping != Stepping::ExactWhenLinear || self.p.m_link != 0.0 {
             return None;
         }
-        let (a, b) = self.p.jacobian(&self.x);
-        Some(Affine { a, c: std::array::from_fn(|i| b[i][0] * self.tau_m + b[i][1] * self.tau_l) })
+        // The Jacobian's entries, with two divisions instead of its eight: A is only the key and
+        // the matrix of the exact step here (ME's directional derivatives use `jacobian`).
+        let Params { k, c, j_l, j_m, .. } = self.p;
+        let (il, im) = (1.0 / j_l, 1.0 / j_m);
+        let (kl, cl, km, cm) = (k * il, c * il, k * im, c * im);
+        let a = [[0.0, 1.0, 0.0, 0.0], [-kl, -cl, kl, cl], [0.0, 0.0, 0.0, 1.0], [km, cm, -km, -cm]];
+        Some(Affine { a, c: [0.0, -self.tau_l * il, 0.0, self.tau_m * im] })
     }
 
     fn solver(&self) -> &Solver {

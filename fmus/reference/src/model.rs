@@ -57,6 +57,7 @@ pub struct Reference {
 
 impl Model for Reference {
     const NAME: &'static str = "FlexibleJointReference";
+    const STEP_IS_ALL_OR_NOTHING: bool = true; // do_step cannot fail
     const DESCRIPTION: &'static str =
         "Reference trajectory: offset plus step, sine and (1 - cos) profiles from a start time, with its velocity and acceleration";
 

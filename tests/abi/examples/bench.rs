@@ -57,6 +57,20 @@ fn plant_step_cost(h: f64, tolerance: Option<f64>, stepping: Stepping) {
     println!("plant fmi2DoStep  h = {h:<6} {how:<18} {ns:8.0} ns/call   max angle error {max_err:.1e} rad over 2 s");
 }
 
+/// The plant with gravity (m_link = 0.5 kg: nonlinear, so DOP853), as the robust study's payloads
+/// make it: ns per fmi2DoStep at h = 1 ms over a 2 s torque step.
+fn plant_gravity_step_cost() {
+    let plant = Fmu::load("FlexibleJointPlant");
+    let ns = median_ns(7, 2000, || {
+        let inst = plant.instantiate("bench");
+        inst.initialize(None, &[("tau_m", TAU), ("m_link", 0.5)]);
+        for k in 0..2000 {
+            assert_eq!(inst.do_step(k as f64 * 1e-3, 1e-3), 0);
+        }
+    });
+    println!("plant fmi2DoStep  h = 0.001  gravity (m_link 0.5), DOP853 tol 1e-10 {ns:8.0} ns/call");
+}
+
 fn controller_costs() {
     let ctrl = Fmu::load("FlexibleJointController");
     let inputs: Vec<u32> =
@@ -208,6 +222,7 @@ fn main() {
     for tol in [1e-12, 1e-8] {
         plant_step_cost(1e-3, Some(tol), Stepping::Dop853);
     }
+    plant_gravity_step_cost();
     controller_costs();
     closed_loop_cost(Stepping::Exact);
     closed_loop_cost(Stepping::Dop853);
