@@ -14,7 +14,6 @@ import os
 import re
 import statistics
 import subprocess
-import sys
 import tempfile
 import time
 import zipfile
@@ -187,17 +186,18 @@ def _libcosim(reps: int, n: int = 2000, step_ns: int = 1_000_000) -> dict:
     return {"libcosim_ms": 1e3 * statistics.median(times), "libcosim_ms_min": 1e3 * min(times)}
 
 
-def _reproduction(engine: str, stepping: str = "ExactWhenLinear") -> float:
-    """Wall time of `python -m flexjoint reproduce` (the main command's reproduction) with an engine
-    and the plant's stepping."""
+def _main_command(engine: str, stepping: str) -> float:
+    """Wall time of the main command without the build (`SKIP_BUILD=1 scripts/run.sh`: the
+    reproduction, paper 2's study and the reduced robust study) with an engine and a stepping."""
     with tempfile.TemporaryDirectory() as out:
         t0 = time.perf_counter()
         subprocess.run(
-            [sys.executable, "-m", "flexjoint", "reproduce", "--out", out, "--quiet"],
+            ["bash", str(ROOT / "scripts" / "run.sh"), "--out", out, "--quiet"],
             cwd=ROOT,
             check=True,
-            env={**os.environ, "FLEXJOINT_ENGINE": engine, "FLEXJOINT_STEPPING": stepping},
+            env={**os.environ, "SKIP_BUILD": "1", "FLEXJOINT_ENGINE": engine, "FLEXJOINT_STEPPING": stepping},
             stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL,
         )
         return time.perf_counter() - t0
 
@@ -220,6 +220,9 @@ def _native_against_rust(rounds: int, reps: int) -> dict:
             ratios.append(native / rust["rust_ms"])
     return {
         "rust_ms": statistics.median(rust_ms),
+        "rust_dop853_ms": rust["rust_dop853_ms"],  # the last round's
+        "plant_step_exact_ns": rust["plant_step_exact_ns"],
+        "plant_step_dop853_ns": rust["plant_step_dop853_ns"],
         "rust_ms_rounds": rust_ms,
         "rust_command": rust["rust_command"],
         "native_ms_rounds": native_ms,
@@ -255,8 +258,14 @@ def compare(
     out["dop853_over_exact_native"] = out["paper_native_dop853_ms"] / out["paper_native_ms"]
     if "libcosim_ms" in out:
         out["libcosim_over_native"] = out["libcosim_ms"] / out["abi_bench_native_ms"]
-    if reproduction:
-        for name, (engine, _, stepping) in VARIANTS.items():
-            if name in ("native", "native_dop853", "python"):
-                out[f"reproduction_{name}_s"] = _reproduction(engine, stepping)
+    if reproduction:  # interleaved, twice each: the main command with exact steps and with DOP853
+        runs = {name: [] for name in ("native", "native_dop853")}
+        for _ in range(2):
+            for name in runs:
+                engine, _, stepping = VARIANTS[name]
+                runs[name].append(_main_command(engine, stepping))
+        for name, ts in runs.items():
+            out[f"main_command_{name}_s"] = min(ts)
+            out[f"main_command_{name}_s_runs"] = ts
+        out["main_command_exact_over_dop853"] = min(runs["native"]) / min(runs["native_dop853"])
     return out

@@ -204,9 +204,12 @@ def cmd_reproduce(a) -> int:
     timing = reproduce(s)
     print(f"report: {Path(s.out) / 'report.md'}  (wall time {timing['total_wall_s']:.1f} s)")
     # The SSP packages again, now with the tuned-<experiment>-<law> sets of this reproduction
-    # (docs/ssp.md); only for the full run's summary, in dist/ssp/ where the build put them.
+    # (docs/ssp.md); only for the full run's summary in results/ (the sets' descriptions name
+    # results/summary.json), in dist/ssp/ where the build put them.
+    from .paths import RESULTS
+
     summary = Path(s.out) / "summary.json"
-    if not quick and summary.is_file():
+    if not quick and summary.is_file() and Path(s.out).resolve() == RESULTS.resolve():
         from .paths import DIST
         from .ssp.fmu_info import SspError
         from .ssp.write import build_all
@@ -275,7 +278,9 @@ def parser() -> argparse.ArgumentParser:
     b.add_argument("--no-rust", dest="rust", action="store_false", help="skip the ABI benchmark (cargo)")
     b.add_argument("--no-libcosim", dest="libcosim", action="store_false", help="skip libcosim")
     b.add_argument(
-        "--reproduction", action="store_true", help="also time the whole reproduction with each engine (minutes)"
+        "--reproduction",
+        action="store_true",
+        help="also time the main command without the build, exact steps against DOP853 (minutes)",
     )
     b.add_argument("--reuse", action="store_true", help="instead: state restore vs fmi2Reset (the report's figures)")
     b.set_defaults(func=cmd_bench)
