@@ -17,7 +17,9 @@
 #                                         tests/python/test_ssp_tools.py), and for the ABI suite on
 #                                         the other platforms (scripts/cross-test.sh): the aarch64
 #                                         cross gcc and glibc, qemu-user-static, debootstrap and
-#                                         the wine root made with it (about 2 GB, once per machine)
+#                                         the wine root made with it (about 2 GB, once per machine),
+#                                         and clang (the C parts of the MemorySanitizer run,
+#                                         scripts/msan.sh)
 #   scripts/bootstrap.sh --for sanitize   that, and llvm (llvm-symbolizer, for readable ASan
 #                                         reports; scripts/sanitize.sh)
 #
@@ -56,6 +58,8 @@ if [ "$purpose" != run ]; then
     installed libclang-dev || missing+=(libclang-dev)
     command -v valgrind >/dev/null 2>&1 || missing+=(valgrind)
     installed libtbb12 || missing+=(libtbb12)
+    # MemorySanitizer needs the C the tests compile instrumented too (scripts/msan.sh).
+    command -v clang >/dev/null 2>&1 || missing+=(clang)
     # The ABI suite for aarch64 (linker, headers for bindgen, the glibc qemu runs it with) and
     # under wine (the Debian 13 root is made by debootstrap); objdump for the binaries' tests.
     command -v aarch64-linux-gnu-gcc >/dev/null 2>&1 || missing+=(gcc-aarch64-linux-gnu)

@@ -20,7 +20,7 @@
 # What it does not cover:
 #   - ThreadSanitizer: scripts/tsan.sh (the stable toolchain with an instrumented std, built from
 #     Debian's rust-src; this machine's nightly has no rust-src). threads.rs runs here too, under ASan.
-#   - MemorySanitizer: likewise needs an instrumented std. Miri is not installed.
+#   - MemorySanitizer: likewise needs an instrumented std: scripts/msan.sh. Miri is not installed.
 #   - the Python tests and the packaged .fmu files (those use the release build, not this one).
 #   - code reached only through other importers (fmpy, libcosim): see tests/python.
 # Exit status: non-zero on any test failure or sanitizer report.

@@ -6,8 +6,9 @@
 #   1. cargo test: unit tests of the framework and models, ABI integration tests; then the
 #      proof that a new FMU is one folder (tests/abi/tests/fifth_fmu.rs, ignored by default:
 #      it builds a copy of the workspace in target/fifth-fmu/);
-#   2. the ABI tests under ThreadSanitizer with an instrumented std (scripts/tsan.sh, stable
-#      toolchain and Debian's rust-src); with a nightly toolchain (`cargo +nightly`): the ABI
+#   2. the ABI tests under ThreadSanitizer and under MemorySanitizer with an instrumented std
+#      (scripts/tsan.sh, scripts/msan.sh: stable toolchain and Debian's rust-src; MSan's C parts
+#      by clang); with a nightly toolchain (`cargo +nightly`): the ABI
 #      tests again under AddressSanitizer + LeakSanitizer (scripts/sanitize.sh) and a 25 s smoke
 #      run of each fuzz target (scripts/fuzz.sh); without one it says that it skipped them;
 #   3. packages dist/*.fmu for every platform (scripts/build-fmus.sh: x86-64 Linux, Windows x64,
@@ -66,6 +67,11 @@ echo "[test] the ABI tests under ThreadSanitizer, std instrumented too (scripts/
 step=$(date +%s)
 bash scripts/tsan.sh
 timing "TSan" "$step"
+
+echo "[test] the ABI tests under MemorySanitizer, std and the C parts instrumented too (scripts/msan.sh)"
+step=$(date +%s)
+bash scripts/msan.sh
+timing "MSan" "$step"
 
 # Asked of rustup first, so that a machine without nightly is never made to download it.
 if rustup toolchain list 2>/dev/null | grep '^nightly' >/dev/null && cargo +nightly --version >/dev/null 2>&1; then

@@ -22,9 +22,7 @@
 # Not run: the valgrind tests (valgrind cannot run a TSan binary), fifth_fmu.rs (it builds a
 # workspace with cargo), and the FMI 3.0 shadow fuzzer with all but 2000 iterations of the
 # Model Exchange one (single-threaded sequences: 8 min under TSan, 0 reports when last run in
-# full; ASan runs them whole). MemorySanitizer is not run, nor tried yet: it needs every byte's
-# producer instrumented, and the tests link fmi-sys's C logger, compiled by the host's gcc,
-# which cannot instrument for MSan (clang would be needed for that C file).
+# full; ASan runs them whole). MemorySanitizer runs the same way in scripts/msan.sh.
 # Exit status: non-zero on any test failure or ThreadSanitizer report.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -432,3 +432,21 @@ fn status_functions() {
     let inst = instance_in(Phase::Terminated);
     assert_eq!(inst.time(), Ok(1e-3), "fmi2LastSuccessfulTime after fmi2Terminate");
 }
+
+/// An importer that hands the FMU uninitialized memory as input values: no FMU can tell, but
+/// MemorySanitizer must report the FMU's first use of them (its check that they are finite),
+/// inside the FMU's library. scripts/msan.sh runs it and requires that report, so that a clean
+/// run of the suite means the libraries were instrumented and shared the test's runtime. Never
+/// run otherwise.
+#[test]
+#[ignore = "uninitialized memory handed to an FMU (undefined behaviour): only scripts/msan.sh runs it"]
+fn msan_sees_an_fmu_read_uninitialized_inputs() {
+    let fmu = plant();
+    let inst = fmu.instantiate("msan canary");
+    inst.initialize(None, &[]);
+    let values = std::mem::MaybeUninit::<[f64; 1]>::uninit();
+    let vr = [fmu.vr("tau_m")];
+    // SAFETY: not sound, on purpose: the FMU reads a value that was never written.
+    let status = unsafe { (inst.api().fmi2SetReal)(inst.c, vr.as_ptr(), 1, values.as_ptr().cast()) };
+    assert!(status == fmi2OK || status == fmi2Error);
+}
