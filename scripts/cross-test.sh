@@ -95,6 +95,13 @@ for line in sys.stdin:
 '
 }
 
+# fmi-sys runs bindgen for the target, and libclang needs a compiler's own headers (stddef.h).
+# With clang installed (bootstrap.sh --for test) bindgen finds clang's; given the cross gcc's too,
+# both would define max_align_t. Without clang: the cross gcc's.
+compiler_headers() {
+    command -v clang >/dev/null 2>&1 || echo "-isystem $("$1" -print-file-name=include)"
+}
+
 build_suite() {
     local platform="$1" target
     target="$(rust_target "$platform")"
@@ -104,14 +111,13 @@ build_suite() {
             need x86_64-w64-mingw32-gcc-posix
             env+=(CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER=x86_64-w64-mingw32-gcc-posix
                 CC_x86_64_pc_windows_gnu=x86_64-w64-mingw32-gcc-posix
-                # fmi-sys runs bindgen for the target: libclang needs the compiler's own headers.
-                "BINDGEN_EXTRA_CLANG_ARGS_x86_64_pc_windows_gnu=-isystem $(x86_64-w64-mingw32-gcc-posix -print-file-name=include)")
+                "BINDGEN_EXTRA_CLANG_ARGS_x86_64_pc_windows_gnu=$(compiler_headers x86_64-w64-mingw32-gcc-posix)")
             ;;
         aarch64-linux)
             need aarch64-linux-gnu-gcc
             env+=(CARGO_TARGET_AARCH64_UNKNOWN_LINUX_GNU_LINKER=aarch64-linux-gnu-gcc
                 CC_aarch64_unknown_linux_gnu=aarch64-linux-gnu-gcc
-                "BINDGEN_EXTRA_CLANG_ARGS_aarch64_unknown_linux_gnu=-isystem $(aarch64-linux-gnu-gcc -print-file-name=include)")
+                "BINDGEN_EXTRA_CLANG_ARGS_aarch64_unknown_linux_gnu=$(compiler_headers aarch64-linux-gnu-gcc)")
             ;;
     esac
     env "${env[@]}" cargo test --no-run --quiet --message-format=json "${BUILD_STD[@]}" --target "$target" -p abi-tests \
