@@ -60,5 +60,5 @@ case " $* " in *" --quiet "*) robust_run+=(--quiet) ;; esac
 case "$robust" in
     reduced) exec "${robust_run[@]}" ;;
     full) exec "${robust_run[@]}" --full ;;
-    quick) exec "${robust_run[@]}" --samples 8 --tune-samples 0 --maxfev 15 --horizon 0.5 ;;
+    quick) exec "${robust_run[@]}" --samples 8 --tune-samples 0 --maxfev 15 --horizon 0.5 --certify-cells 100 ;;
 esac

@@ -25,6 +25,7 @@ from helpers import uncertainty_set
 SET = uncertainty_set(m_link=1.0, k_relative=0.2, horizon=0.5, seed=5, samples=30, damping=0.01, d_link=0.5)
 DATA_FILES = ("evaluations.csv", "evaluations.json", "summary.json")
 START_TIMEOUT = 60.0
+CERTIFY_CELLS = 40  # a small budget: the certificates' plumbing, serial and on the workers
 
 
 def _options(tmp: Path, name: str, **changes) -> Options:
@@ -38,6 +39,7 @@ def _options(tmp: Path, name: str, **changes) -> Options:
         quiet=True,
         gain_sets=("paper", "sliding-study"),
         nominal_from="",
+        certify_cells=CERTIFY_CELLS,
         **changes,
     )
 
@@ -176,6 +178,12 @@ def cluster(tmp_path, venv_bin):
 def _same_files(a: Path, b: Path) -> None:
     for name in DATA_FILES:
         assert (a / name).read_bytes() == (b / name).read_bytes(), name
+    # the certificates too, but for their wall times
+    certificates = [json.loads((x / "certificate.json").read_text()) for x in (a, b)]
+    for c in certificates:
+        for record in c:
+            assert record.pop("wall_s") > 0.0
+    assert certificates[0] == certificates[1]
 
 
 def test_serial_reference_is_a_real_study(serial):
@@ -188,6 +196,13 @@ def test_serial_reference_is_a_real_study(serial):
     s = {x["controller"]: x for x in result["summaries"]}
     assert 0.0 < s["CascadePPI"]["fraction_stable"] < 1.0  # the paper's P-PI loses stability with payload
     assert s["SlidingMode"]["fraction_stable"] == 1.0
+    # the certifier ran on every gain set: the paper's two are unstable at sampled plants of the box
+    certificates = {c["controller"]: c for c in result["certificates"]}
+    assert set(certificates) == {"NonlinearDamping", "CascadePPI", "SlidingMode"}
+    for ctl in ("NonlinearDamping", "CascadePPI"):
+        assert certificates[ctl]["verdict"] == "counterexample" and certificates[ctl]["counterexample_rho"] >= 1.0
+        assert s[ctl]["certificate"] == "counterexample"
+    assert certificates["SlidingMode"]["cells_evaluated"] <= CERTIFY_CELLS
 
 
 def test_cluster_through_scheduler_option_equals_serial(serial, cluster, capsys):
@@ -207,6 +222,8 @@ def test_cluster_through_scheduler_option_equals_serial(serial, cluster, capsys)
             cluster.address,
             "--batch",
             "7",
+            "--certify-cells",
+            str(CERTIFY_CELLS),
             "--out",
             str(out),
             "--no-figures",

@@ -182,6 +182,8 @@ def _robust(args, capsys):
         (["tune", "--tune-controllers", "LQR"], ["'LQR'", "no such mode"]),
         (["evaluate", "--gain-sets", "lucky"], ["unknown gain set 'lucky'"]),
         (["evaluate", "--samples", "-3"], ["--samples must be ≥ 0"]),
+        (["certify", "--certify-cells", "0"], ["--certify-cells must be ≥ 1"]),
+        (["certify", "--tuned-from", "no/such/tuning.json"], ["no/such/tuning.json: no such file"]),
         (["evaluate", "--scheduler", "localhost:8786"], ["not a scheduler address"]),
     ],
 )

@@ -4,6 +4,8 @@
                                         [--controllers ndc,ppi,smc] [--full | --samples N]
     python -m flexjoint robust tune     [--starts paper,nominal-tuned] [--tune-controllers ndc,ppi] [--maxfev N]
     python -m flexjoint robust run      both: the main command's part (scripts/run.sh)
+    python -m flexjoint robust certify  [--gain-sets ...] [--tuned-from tuning.json] [--certify-cells N]
+                                        stability over the whole box, per gain set (docs/certificate.md)
     python -m flexjoint robust bench    evaluations/s serial and on LocalClusters, per-task overhead
 
 Execution (every command): a LocalCluster on 127.0.0.1 with one worker per core by default
@@ -74,6 +76,18 @@ def _evaluate_options(p: argparse.ArgumentParser) -> None:
     )
 
 
+def _certify_options(p: argparse.ArgumentParser, step: bool) -> None:
+    g = p.add_argument_group("certificate over the box (docs/certificate.md)")
+    g.add_argument("--certify-cells", type=int, help="the certifier's budget of cells per gain set (default 8000)")
+    if step:
+        g.add_argument("--no-certify", dest="certify", action="store_false", default=None, help="skip the certifier")
+    else:
+        g.add_argument(
+            "--tuned-from",
+            help="a robust study's tuning.json: its robust sets are certified too (default <out>/tuning.json if there)",
+        )
+
+
 def _tune_options(p: argparse.ArgumentParser) -> None:
     g = p.add_argument_group("robust tuning")
     g.add_argument("--starts", type=_names, help="start gain sets: paper, nominal-tuned (default both)")
@@ -96,7 +110,9 @@ def cmd_study(a) -> int:
 
     tune = a.robust_command in ("tune", "run")
     evaluate_sets = a.robust_command in ("evaluate", "run")
-    result = run(options(a), tune=tune, evaluate_sets=evaluate_sets)
+    o = options(a)
+    result = run(o, tune=tune, evaluate_sets=evaluate_sets)
+    _repack_ssp(o)
     s = result["summaries"]
     print(
         f"report: {result['files']['report']}  ({len(result['records'])} evaluations, "
@@ -108,6 +124,45 @@ def cmd_study(a) -> int:
             f"stable {100 * row['fraction_stable']:.1f} %"
         )
     return 0
+
+
+def cmd_certify(a) -> int:
+    from .study import certify_only
+
+    o = options(a)
+    result = certify_only(o)
+    _repack_ssp(o)
+    print(f"certificates: {result['files']['dir']}/certificate.json  ({result['timing']['total_s']:.1f} s)")
+    for c in result["certificates"]:
+        extra = (
+            f"  ρ = {c['counterexample_rho']:.6g}"
+            if c["verdict"] == "counterexample"
+            else f"  {100 * c['undecided_volume_fraction']:.3g} % open"
+            if c["verdict"] == "undecided"
+            else ""
+        )
+        print(f"  {c['gain_set']:>28} {c['controller']:<17} {c['verdict']}{extra}")
+    return 0
+
+
+def _repack_ssp(o) -> None:
+    """The SSP packages in dist/ssp again, now with the tuned-robust-* sets and their certificates
+    (docs/ssp.md), when the study wrote results/robust/certificate.json (their descriptions name it)."""
+    from pathlib import Path
+
+    from ..paths import DIST, RESULTS
+
+    cert = Path(o.out) / "certificate.json"
+    if not (cert.is_file() and Path(o.out).resolve() == (RESULTS / "robust").resolve() and (DIST / "ssp").is_dir()):
+        return
+    from ..ssp.fmu_info import SspError
+    from ..ssp.write import build_all
+
+    try:
+        for path in build_all(DIST, DIST / "ssp", RESULTS / "summary.json", cert):
+            print(f"ssp package: {path}")
+    except SspError as e:  # e.g. the FMUs not built: the study itself is done
+        print(f"ssp packages not written: {e}", file=sys.stderr)
 
 
 def cmd_bench(a) -> int:
@@ -153,6 +208,13 @@ def add_parser(sub) -> None:
     _tune_options(u)
     for p in (e, t, u):
         p.set_defaults(func=cmd_study)
+    for p in (e, t, u):
+        _certify_options(p, step=True)
+    c = rs.add_parser("certify", help="stability certified over the whole uncertainty box, per gain set")
+    _common(c)
+    _evaluate_options(c)
+    _certify_options(c, step=False)
+    c.set_defaults(func=cmd_certify)
     b = rs.add_parser("bench", help="evaluations/s serial, LocalCluster 1 and 2 workers; per-task overhead")
     b.add_argument("--plants", type=int, default=400, help="plants per measurement (default 400)")
     b.add_argument("--reps", type=int, default=3, help="interleaved repetitions, medians kept (default 3)")

@@ -97,6 +97,10 @@ class SerialExecutor:
                 progress.update(i)
         return out
 
+    def map_tasks(self, fn, items: list) -> list:
+        """fn(bundle, item) for every item, in order."""
+        return [fn(self.bundle, item) for item in items]
+
     def describe(self) -> dict:
         return {"executor": "serial", "workers": 1, "address": None}
 
@@ -197,6 +201,20 @@ class DaskExecutor:
             for f in futures:
                 f.release()
         return out
+
+    def map_tasks(self, fn, items: list) -> list:
+        """fn(bundle, item) for every item, one task each, on the workers; results in order."""
+        futures = [
+            self.client.submit(
+                fn, self._bundle_future, item, pure=False, key=f"flexjoint-robust-{self._token}-{next(self._counter)}"
+            )
+            for item in items
+        ]
+        try:
+            return [f.result() for f in futures]
+        finally:
+            for f in futures:
+                f.release()
 
     def describe(self) -> dict:
         info = self.client.scheduler_info(n_workers=-1)

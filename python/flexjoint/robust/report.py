@@ -161,6 +161,7 @@ def _summary_table(summaries: list[dict]) -> str:
         "not settled (2 %)",
         "max peak torque [N·m]",
         "max ρ",
+        "certified over the box",
     ]
     body = []
     for s in summaries:
@@ -178,9 +179,80 @@ def _summary_table(summaries: list[dict]) -> str:
                 f"{s['not_settled']}/{s['plants']}",
                 fmt(s["max_peak_torque"], 4),
                 fmt(s["max_rho"], 8),
+                _CERTIFIED_TEXT.get(s.get("certificate"), "not run"),
             ]
         )
     return markdown_table(head, body, escape=False)
+
+
+_CERTIFIED_TEXT = {"certified": "**yes**", "counterexample": "no (counterexample)", "undecided": "undecided"}
+
+
+def certificate_figure(out: Path, certificates: list[dict], written: list[str]) -> None:
+    """The box partition per gain set, projected on the plane of the box's first two parameters
+    (m_link and K by default): a point is red where a cell over it holds a plant with ρ ≥ 1, grey
+    where one is open, green where every cell over it is certified."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import Patch, Rectangle
+
+    if not certificates:
+        return
+    names = list(certificates[0]["box"])
+    axes_names = ("m_link", "K") if {"m_link", "K"} <= set(names) else tuple(names[:2])
+    if len(axes_names) < 2:
+        return
+    ix, iy = names.index(axes_names[0]), names.index(axes_names[1])
+    colour = {"certified": "#4caf50", "open": "#b0b0b0", "counterexample": "#e53935"}
+    cols = min(3, len(certificates))
+    rows = int(math.ceil(len(certificates) / cols))
+    fig, axs = plt.subplots(rows, cols, figsize=(4.0 * cols, 3.4 * rows), squeeze=False)
+    for k, c in enumerate(certificates):
+        ax = axs[k // cols][k % cols]
+        (x0, x1), (y0, y1) = c["box"][axes_names[0]], c["box"][axes_names[1]]
+        ax.add_patch(Rectangle((x0, y0), x1 - x0, y1 - y0, facecolor="white", edgecolor="k", lw=0.8))
+        for status in ("certified", "open", "counterexample"):  # later ones on top
+            for lo, hi, st in c["partition"]:
+                if st == status:
+                    ax.add_patch(
+                        Rectangle(
+                            (lo[ix], lo[iy]),
+                            hi[ix] - lo[ix],
+                            hi[iy] - lo[iy],
+                            facecolor=colour[st],
+                            edgecolor="k",
+                            lw=0.15,
+                        )
+                    )
+        if c["counterexample"]:
+            ax.plot(c["counterexample"][axes_names[0]], c["counterexample"][axes_names[1]], "k*", ms=9)
+        ax.set_xlim(x0, x1)
+        ax.set_ylim(y0, y1)
+        ax.set_xlabel(axes_names[0])
+        ax.set_ylabel(axes_names[1])
+        ax.set_title(f"{_label(c)}\n{_verdict_text(c)} ({c['cells_evaluated']} cells)", fontsize=8)
+    for k in range(len(certificates), rows * cols):
+        axs[k // cols][k % cols].axis("off")
+    fig.legend(
+        handles=[Patch(color=v, label=n) for n, v in colour.items()]
+        + [plt.Line2D([], [], color="k", marker="*", ls="", label="counterexample plant")],
+        loc="lower center",
+        ncol=4,
+        fontsize=8,
+    )
+    fig.suptitle(f"Box partition of the certifier, projected on ({axes_names[0]}, {axes_names[1]})", fontsize=9)
+    fig.tight_layout(rect=(0, 0.05, 1, 0.96))
+    save_png(fig, out, "certificate_partition.png", written)
+
+
+def _verdict_text(c: dict) -> str:
+    if c["verdict"] == "counterexample":
+        return f"counterexample, ρ = {c['counterexample_rho']:.5g}"
+    if c["verdict"] == "undecided":
+        return f"undecided, {100 * c['undecided_volume_fraction']:.2g} % open"
+    return c["verdict"]
 
 
 def _tuning_table(tunings, summaries: list[dict]) -> str:
@@ -238,7 +310,66 @@ def _gains_table(cases) -> str:
     return "\n\n".join(parts)
 
 
-def _markdown(p: dict, cases, summaries, tunings, info, timing, o, figures: list[str]) -> str:
+def _certificate_section(certificates: list[dict], timing: dict) -> list[str]:
+    if not certificates:
+        return []
+    head = [
+        "gain set",
+        "controller",
+        "verdict",
+        "counterexample plant (ρ)",
+        "open share of the box",
+        "cells",
+        "wall [s]",
+    ]
+    body = []
+    for c in certificates:
+        cex = (
+            ", ".join(f"{k} = {fmt(c['counterexample'][k], 5)}" for k in c["box"])
+            + f" (ρ = {fmt(c['counterexample_rho'], 7)})"
+            if c["counterexample"]
+            else "—"
+        )
+        body.append(
+            [
+                c["gain_set"],
+                linear.LABEL[c["controller"]],
+                c["verdict"],
+                cex,
+                f"{100 * c['undecided_volume_fraction']:.3g} %" if c["verdict"] == "undecided" else "—",
+                str(c["cells_evaluated"]),
+                f"{c['wall_s']:.1f}",
+            ]
+        )
+    lines = [
+        "## Certified over the box",
+        "",
+        "The linear verdict above holds at the evaluated plants only. The certifier decides it for every plant of the "
+        "box at once (docs/certificate.md): branch and bound over sub-boxes, with a rigorous bound of how far the "
+        "sampled loop matrix moves inside each one (interval arithmetic) and a bound of its spectral radius. "
+        "`certified`: ρ < 1 at every plant of the box; `counterexample`: a plant of the box with ρ ≥ 1; "
+        "`undecided`: neither within the budget of cells, with the share of the box left open.",
+        "",
+        markdown_table(head, body, escape=False),
+        "",
+        f"Certifier: {timing.get('certify_s', 0.0):.1f} s for {len(certificates)} gain sets.",
+        "",
+    ]
+    for c in certificates:
+        if c.get("limitation"):
+            lines += [f"> {_label(c)}: {c['limitation']}", ""]
+    return lines
+
+
+def certificate_markdown(certificates: list[dict], timing: dict, figures: list[str]) -> str:
+    """certificate.md of ``robust certify``: the section of the study's report, on its own."""
+    lines = ["# Robust stability certified over the uncertainty box", "", *_certificate_section(certificates, timing)]
+    if "certificate_partition.png" in figures:
+        lines += ["![certificate partitions](certificate_partition.png)", ""]
+    return "\n".join(lines)
+
+
+def _markdown(p: dict, cases, summaries, tunings, info, timing, o, figures: list[str], certificates=()) -> str:
     uset = p["set"]
     exp = uset.experiment
     plants = p["plants"]
@@ -312,6 +443,7 @@ def _markdown(p: dict, cases, summaries, tunings, info, timing, o, figures: list
                     f"found within {t.nfev} evaluations; the best penalised one is reported.",
                     "",
                 ]
+    lines += _certificate_section(list(certificates), timing)
     lines += ["## Gains", "", _gains_table(cases), ""]
     if figures:
         lines += ["## Figures", ""]
@@ -331,6 +463,14 @@ def _markdown(p: dict, cases, summaries, tunings, info, timing, o, figures: list
                 "![stability maps](stability_map.png)",
                 "",
             ]
+        if "certificate_partition.png" in figures:
+            lines += [
+                "The certifier's partition of the box per gain set, projected on the same plane (green certified, "
+                "grey open, red a cell whose centre has ρ ≥ 1; the star: the counterexample given):",
+                "",
+                "![certificate partitions](certificate_partition.png)",
+                "",
+            ]
     lines += [
         "## Files",
         "",
@@ -338,13 +478,16 @@ def _markdown(p: dict, cases, summaries, tunings, info, timing, o, figures: list
         "overshoot, 2 % settling time (empty: not settled), peak torque, steady-state error, max Re λ, ρ, the "
         "equilibrium error e*, the verdict, the FMI error of a failed run;",
         "- `summary.json`: the table above; `tuning.json`: the robust tunings with their cost histories;",
-        "- `run.json`: executor, workers, engines and times (the only file that depends on where the study ran).",
+        "- `certificate.json`: the certifier's record per gain set (verdict, box, counterexample, open share, method, "
+        "cells and their partition, wall time);",
+        "- `run.json`: executor, workers, engines and times (with the wall times in `certificate.json`, all that "
+        "depends on where the study ran).",
         "",
     ]
     return "\n".join(lines)
 
 
-def write(out: Path, p: dict, cases, records, summaries, tunings, info, timing, o) -> dict:
+def write(out: Path, p: dict, cases, records, summaries, tunings, info, timing, o, certificates=()) -> dict:
     out.mkdir(parents=True, exist_ok=True)
     uset = p["set"]
     plants = p["plants"]
@@ -367,6 +510,8 @@ def write(out: Path, p: dict, cases, records, summaries, tunings, info, timing, 
         (out / "tuning.json").write_text(
             _dump([{k: v for k, v in t.to_dict(history=True).items() if k != "elapsed_s"} for t in tunings])
         )
+    if certificates:
+        (out / "certificate.json").write_text(_dump(list(certificates)))
     run_info = {
         "executor": info,
         "timing": timing,
@@ -375,8 +520,10 @@ def write(out: Path, p: dict, cases, records, summaries, tunings, info, timing, 
     }
     (out / "run.json").write_text(_dump(run_info))
     figures = write_figures(out, uset, cases, records, summaries, plants) if o.figures else []
-    (out / "report.md").write_text(_markdown(p, cases, summaries, tunings, info, timing, o, figures))
+    if o.figures:
+        certificate_figure(out, list(certificates), figures)
+    (out / "report.md").write_text(_markdown(p, cases, summaries, tunings, info, timing, o, figures, certificates))
     return {"report": str(out / "report.md"), "dir": str(out), "figures": figures}
 
 
-__all__ = ["evaluations_csv", "write", "write_figures"]
+__all__ = ["certificate_figure", "certificate_markdown", "evaluations_csv", "write", "write_figures"]

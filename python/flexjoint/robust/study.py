@@ -10,6 +10,7 @@ evaluation starts.
 from __future__ import annotations
 
 import concurrent.futures
+import json
 import math
 import sys
 import time
@@ -18,8 +19,10 @@ from pathlib import Path
 
 import numpy as np
 
+from ..formatting import json_clean
 from ..paths import CONTROLLER_FMU, PLANT_FMU, RESULTS
 from . import gainsets, linear
+from .certify import CertifySpec, certify_task
 from .evaluation import Case, FmuBundle, make_batches, sort_records
 from .execution import ProgressBar, executor
 from .tuner import TuneProgress, TuneSpec, robust_tune
@@ -54,6 +57,9 @@ class Options:
     plant_fmu: str = str(PLANT_FMU)
     controller_fmu: str = str(CONTROLLER_FMU)
     on_batch: object = None  # called with each finished evaluation batch (tests, monitoring)
+    certify: bool = True  # certify every evaluated gain set over the whole box (certify.py)
+    certify_cells: int = 8000  # the certifier's budget of cells per gain set
+    tuned_from: str | None = None  # robust certify: a study's tuning.json (default <out>/tuning.json)
 
     @property
     def budget(self) -> int:
@@ -142,6 +148,8 @@ def prepare(o: Options, tune: bool, evaluate_sets: bool) -> dict:
             )
     if o.batch_size < 1:
         raise ValueError(f"--batch must be ≥ 1, got {o.batch_size}")
+    if o.certify_cells < 1:
+        raise ValueError(f"--certify-cells must be ≥ 1, got {o.certify_cells}")
     if o.engine not in ("auto", "native", "python"):
         raise ValueError(f"--engine must be auto, native or python, not {o.engine!r}")
     for f in (o.plant_fmu, o.controller_fmu):
@@ -215,6 +223,30 @@ def _tune_all(o: Options, p: dict, ex, starts: list) -> list:
     return results
 
 
+def _certify_all(o: Options, p: dict, ex, cases: list) -> list[dict]:
+    """certificate.json's records, one per case in case order (one task per gain set)."""
+    specs = [CertifySpec(c.index, c.gain_set, c.controller, c.gains, p["set"], o.certify_cells) for c in cases]
+    _log(o, f"[robust] certifying {len(specs)} gain sets over the whole box (at most {o.certify_cells} cells each)")
+    out = ex.map_tasks(certify_task, specs)
+    for c in out:
+        extra = (
+            f", ρ = {c['counterexample_rho']:.6g} at {_plant_text(c['counterexample'], c['box'])}"
+            if c["verdict"] == "counterexample"
+            else f", {100 * c['undecided_volume_fraction']:.2g} % of the box open"
+            if c["verdict"] == "undecided"
+            else ""
+        )
+        _log(
+            o,
+            f"[robust]   {c['gain_set']}/{linear.SHORT[c['controller']]}: {c['verdict']}{extra} ({c['wall_s']:.1f} s)",
+        )
+    return out
+
+
+def _plant_text(plant: dict, box: dict) -> str:
+    return ", ".join(f"{k} = {plant[k]:.5g}" for k in box)
+
+
 def run(o: Options, tune: bool = False, evaluate_sets: bool = True) -> dict:
     """The study; writes its files under o.out and returns what it wrote and measured."""
     from .report import write
@@ -268,6 +300,12 @@ def run(o: Options, tune: bool = False, evaluate_sets: bool = True) -> dict:
         timing["tasks"] = len(batches)
         timing["engines"] = sorted({r["engine"] for r in results})
         timing["task_workers"] = sorted({r["host"] for r in results})
+        certificates = []
+        if o.certify:
+            t3 = time.perf_counter()
+            certificates = _certify_all(o, p, ex, cases)
+            timing["certify_s"] = time.perf_counter() - t3
+            timing["certify_cells"] = sum(c["cells_evaluated"] for c in certificates)
     finally:
         ex.close()
     records = sort_records([rec for res in results for rec in res["records"]])
@@ -275,7 +313,10 @@ def run(o: Options, tune: bool = False, evaluate_sets: bool = True) -> dict:
     for s in summaries:
         s["source"] = case_sources[s["case"]]
     timing["total_s"] = time.perf_counter() - t0
-    out = write(Path(o.out), p, cases, records, summaries, tunings, info, timing, o)
+    verdicts = {c["case"]: c["verdict"] for c in certificates}
+    for s in summaries:
+        s["certificate"] = verdicts.get(s["case"])
+    out = write(Path(o.out), p, cases, records, summaries, tunings, info, timing, o, certificates)
     _log(o, f"[robust] done in {timing['total_s']:.1f} s; report in {out['report']}")
     return {
         "records": records,
@@ -286,7 +327,68 @@ def run(o: Options, tune: bool = False, evaluate_sets: bool = True) -> dict:
         "files": out,
         "cases": cases,
         "plants": plants,
+        "certificates": certificates,
     }
 
 
-__all__ = ["Options", "percentile", "prepare", "run", "summarize"]
+def _tuned_sets(path: Path, controllers: tuple) -> list:
+    """The robust sets of a study's tuning.json, as gain sets."""
+    try:
+        rows = json.loads(path.read_text())
+        sets = [
+            gainsets.GainSet(r["name"], r["controller"], dict(r["gains"]), f"robust Nelder-Mead from {r['start_name']}")
+            for r in rows
+        ]
+    except (KeyError, TypeError, ValueError) as error:
+        raise ValueError(f"{path}: not a robust study's tuning.json ({error})") from error
+    return [s for s in sets if s.controller in controllers]
+
+
+def certify_only(o: Options) -> dict:
+    """``robust certify``: the certifier alone, on the gain sets named (as ``robust evaluate``)
+    and a study's robust sets (its tuning.json); writes certificate.json and the partition figure
+    under o.out, no co-simulation."""
+    from .report import certificate_figure, certificate_markdown
+
+    t0 = time.perf_counter()
+    p = prepare(o, tune=False, evaluate_sets=True)
+    for note in p["notes"]:
+        _log(o, f"[robust] note: {note}")
+    tuned = Path(o.tuned_from) if o.tuned_from else Path(o.out) / "tuning.json"
+    controllers = gainsets.check_modes(list(o.controllers), o.controller_fmu)
+    sets = list(p["sets"])
+    if tuned.is_file():
+        sets += _tuned_sets(tuned, controllers)
+    elif o.tuned_from:
+        raise FileNotFoundError(f"{tuned}: no such file (a robust study's tuning.json)")
+    cases, seen = [], set()
+    for s in sets:
+        if (s.name, s.controller) not in seen:
+            seen.add((s.name, s.controller))
+            cases.append(Case(len(cases), s.name, s.controller, tuple(s.full().items())))
+    ex = executor(
+        p["bundle"], serial=o.serial, address=o.scheduler, workers=o.workers, connect_timeout=o.connect_timeout
+    )
+    try:
+        info = ex.describe()
+        t1 = time.perf_counter()
+        certificates = _certify_all(o, p, ex, cases)
+        timing = {
+            "certify_s": time.perf_counter() - t1,
+            "certify_cells": sum(c["cells_evaluated"] for c in certificates),
+        }
+    finally:
+        ex.close()
+    out = Path(o.out)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "certificate.json").write_text(json.dumps(json_clean(certificates), indent=1, allow_nan=False))
+    figures: list[str] = []
+    if o.figures:
+        certificate_figure(out, certificates, figures)
+    (out / "certificate.md").write_text(certificate_markdown(certificates, timing, figures))
+    timing["total_s"] = time.perf_counter() - t0
+    _log(o, f"[robust] certified in {timing['total_s']:.1f} s; {out / 'certificate.json'}")
+    return {"certificates": certificates, "timing": timing, "executor": info, "files": {"dir": str(out)}}
+
+
+__all__ = ["Options", "certify_only", "percentile", "prepare", "run", "summarize"]
