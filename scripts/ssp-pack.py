@@ -2,7 +2,8 @@
 """Writes dist/ssp/*.ssp from dist/*.fmu (scripts/build-fmus.sh calls it; docs/ssp.md).
 
 The tuned-* parameter sets come from results/summary.json when the reproduction has written it
-(``python -m flexjoint``; run this script again afterwards to add them)."""
+(``python -m flexjoint``), the tuned-robust-* sets from results/robust/certificate.json when the
+robust study has; run this script again afterwards to add them."""
 
 import sys
 from pathlib import Path

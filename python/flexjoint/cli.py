@@ -215,7 +215,7 @@ def cmd_reproduce(a) -> int:
         from .ssp.write import build_all
 
         try:
-            for path in build_all(DIST, DIST / "ssp", summary):
+            for path in build_all(DIST, DIST / "ssp", summary, RESULTS / "robust" / "certificate.json"):
                 print(f"ssp package: {path}")
         except SspError as e:  # e.g. the FMUs not built: the reproduction itself is done
             print(f"ssp packages not written: {e}", file=sys.stderr)

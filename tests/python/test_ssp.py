@@ -27,6 +27,14 @@ from helpers import SSP_PACKAGES as PACKAGES
 
 SSP_DIR = DIST_DIR / "ssp"
 SUMMARY = REPO_ROOT / "results" / "summary.json"
+CERTIFICATES = REPO_ROOT / "results" / "robust" / "certificate.json"
+
+
+def _built_systems():
+    """The systems as the build packs them: with the results that are there (scripts/ssp-pack.py)."""
+    summary = json.loads(SUMMARY.read_text()) if SUMMARY.is_file() else []
+    certificates = json.loads(CERTIFICATES.read_text()) if CERTIFICATES.is_file() else []
+    return all_systems(summary, certificates)
 
 
 def _path(name: str) -> Path:
@@ -63,9 +71,7 @@ def test_ssd_and_every_ssv_validate_against_the_ssp_1_0_schemas(name):
 
 @pytest.mark.parametrize("name", PACKAGES)
 def test_package_layout_connections_and_annotations(name):
-    system = next(
-        s for s in all_systems(json.loads(SUMMARY.read_text()) if SUMMARY.is_file() else []) if s.name == name
-    )
+    system = next(s for s in _built_systems() if s.name == name)
     with zipfile.ZipFile(_path(name)) as z:
         infos = z.infolist()
         names = [i.filename for i in infos]
@@ -126,8 +132,8 @@ def _check_tuned_sets(summary: Path, packages: Path, report) -> None:
     for name in ("FlexibleJointAxis", "FlexibleJointAxisNDC"):
         pkg = read_package(packages / f"{name}.ssp")
         for set_name, description in pkg.descriptions.items():
-            if not set_name.startswith("tuned-"):
-                continue
+            if not set_name.startswith("tuned-") or set_name.startswith("tuned-robust-"):
+                continue  # (the robust study's sets: test_robust_sets_...)
             row_id = description.split("(")[1].split(")")[0]
             r = simulate(pkg, set_name)
             e = r["reference.theta_ref"] - r["plant.theta_l"]
@@ -409,3 +415,60 @@ def test_tuned_sets_take_the_best_verified_stable_tuned_row_of_the_main_experime
     assert sine.stop_time == 4.0 and sine.values["reference.frequency"] == 2.0
     assert sine.values["reference.sine_amplitude"] == 0.5 and sine.values["reference.step_amplitude"] == 0.0
     assert tuned_sets(rows, "ndc") == []
+
+
+def _certificate_record(gain_set: str, controller: str, gains: dict, verdict: str) -> dict:
+    """A record as results/robust/certificate.json holds it (flexjoint.robust.certify.certify_task)."""
+    box = {"m_link": [0.0, 1.0], "K": [8.5264, 12.7896]}
+    return {
+        "gain_set": gain_set,
+        "controller": controller,
+        "gains": gains,
+        "verdict": verdict,
+        "box": box,
+        "counterexample": {"m_link": 1.0, "K": 8.5264, "J_m": 0.00143} if verdict == "counterexample" else None,
+        "counterexample_rho": 1.0123 if verdict == "counterexample" else None,
+        "undecided_volume_fraction": 0.25 if verdict == "undecided" else 0.0,
+        "cells_evaluated": 77,
+        "loop": {"h": 0.001},
+        "experiment": {"kind": "step", "amplitude": 1.0, "frequency": 1.0, "horizon": 2.0},
+        "nominal_plant": {"m_link": 0.0, "K": 10.658, "J_m": 0.00143, "C": 0.0, "d_link": 0.5, "g": 9.81},
+    }
+
+
+def test_the_robust_sets_say_what_the_certificate_found(tmp_path):
+    """tuned-robust-* sets: the robust study's gains with its nominal plant and experiment, and a
+    description that gives the certifier's verdict and the box it is for."""
+    from flexjoint.paper import NDC, PPI
+    from flexjoint.ssp.write import build_all
+
+    ppi = {"kpp": 6.68, "kvp": 0.656, "kvi": 1.63, "kvff": 0.0}
+    ndc = {"Kp": 3.1, "Ki": 1.2, "Kd": 0.05, "Kn": 0.02, "beta": -10.0}
+    records = [
+        _certificate_record("robust-from-paper", PPI, ppi, "certified"),
+        _certificate_record("robust-from-nominal-tuned", PPI, ppi, "undecided"),
+        _certificate_record("robust-from-paper", NDC, ndc, "counterexample"),
+        _certificate_record("paper", PPI, {"kpp": 33.453, "kvp": 0.183, "kvi": 0.432, "kvff": 0.0}, "certified"),
+    ]
+    certificates = tmp_path / "certificate.json"
+    certificates.write_text(json.dumps(records))
+    build_all(DIST_DIR, tmp_path / "ssp", None, certificates)
+    ppi_pkg = read_package(tmp_path / "ssp" / "FlexibleJointAxis.ssp")
+    ndc_pkg = read_package(tmp_path / "ssp" / "FlexibleJointAxisNDC.ssp")
+    robust = sorted(n for n in ppi_pkg.descriptions if n.startswith("tuned-robust-"))
+    assert robust == ["tuned-robust-from-nominal-tuned-ppi", "tuned-robust-from-paper-ppi"]  # not 'paper'
+    assert [n for n in ndc_pkg.descriptions if n.startswith("tuned-robust-")] == ["tuned-robust-from-paper-ndc"]
+    box = "m_link in [0, 1], K in [8.5264, 12.7896]"
+    certified = ppi_pkg.descriptions["tuned-robust-from-paper-ppi"]
+    assert certified.count("Certified") == 1 and box in certified and "h = 0.001 s" in certified
+    undecided = ppi_pkg.descriptions["tuned-robust-from-nominal-tuned-ppi"]
+    assert "Undecided: 25 % of the box" in undecided and box in undecided and "77 cells" in undecided
+    refuted = ndc_pkg.descriptions["tuned-robust-from-paper-ndc"]
+    assert "Not certified: rho = 1.0123 >= 1 at the plant m_link = 1, K = 8.5264" in refuted and box in refuted
+    values = ppi_pkg.parameter_sets["tuned-robust-from-paper-ppi"]
+    for k, v in ppi.items():
+        assert values[f"controller.{k}"] == v
+    assert values["plant.g"] == 9.81 and values["plant.d_link"] == 0.5 and values["plant.m_link"] == 0.0
+    # and the set runs: the step through the SSD master settles at the reference with these gains
+    r = simulate(ppi_pkg, "tuned-robust-from-paper-ppi")
+    assert r.t[-1] == pytest.approx(2.0) and abs(r["plant.theta_l"][-1] - 1.0) < 0.05

@@ -19,6 +19,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--out", type=Path, default=ROOT / "dist" / "ssp")
     p.add_argument("--summary", type=Path, default=ROOT / "results" / "summary.json",
                    help="the reproduction's results, for the tuned-* parameter sets (skipped if missing)")  # fmt: skip
+    p.add_argument("--certificates", type=Path, default=ROOT / "results" / "robust" / "certificate.json",
+                   help="the robust study's certificates, for tuned-robust-* (skipped if missing)")  # fmt: skip
     s = sub.add_parser("simulate", help="run a package's system with the project's master")
     s.add_argument("package", type=Path)
     s.add_argument("--parameter-set", default=None, help="default: the set the SSD binds")
@@ -31,7 +33,7 @@ def main(argv: list[str] | None = None) -> int:
         if a.command == "pack":
             from .write import build_all
 
-            for path in build_all(a.fmu_dir, a.out, a.summary):
+            for path in build_all(a.fmu_dir, a.out, a.summary, a.certificates):
                 print(f"[ssp-pack] {path.relative_to(ROOT) if path.is_relative_to(ROOT) else path}", file=sys.stderr)
         else:
             from .output import write_outputs

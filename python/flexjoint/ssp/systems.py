@@ -168,7 +168,60 @@ def tuned_sets(summary: list[dict], law: str) -> list[ParameterSet]:
     return out
 
 
-def axis_system(law: str, summary: list[dict] | None = None) -> System:
+_LAW_OF_MODE = {"NonlinearDamping": "ndc", "CascadePPI": "ppi"}
+
+
+def _box_text(box: dict) -> str:
+    return ", ".join(f"{k} in [{a:.6g}, {b:.6g}]" for k, (a, b) in box.items())
+
+
+def _verdict_sentence(c: dict, box: str) -> str:
+    if c["verdict"] == "certified":
+        return f"Certified: the sampled linearised loop is stable (rho < 1) at every plant of the box {box}"
+    if c["verdict"] == "counterexample":
+        plant = ", ".join(f"{k} = {c['counterexample'][k]:.6g}" for k in c["box"])
+        return f"Not certified: rho = {c['counterexample_rho']:.6g} >= 1 at the plant {plant} of the box {box}"
+    return (
+        f"Undecided: {100 * c['undecided_volume_fraction']:.3g} % of the box {box} left open "
+        f"within {c['cells_evaluated']} cells"
+    )
+
+
+def robust_sets(certificates: list[dict], law: str) -> list[ParameterSet]:
+    """``tuned-robust-<start>-<law>``: the robust study's tuned gains (robust-from-<start>) with the
+    study's nominal plant and experiment, each saying what the certifier found over the box
+    (results/robust/certificate.json, docs/certificate.md)."""
+    out = []
+    for c in certificates:
+        if not c["gain_set"].startswith("robust-") or _LAW_OF_MODE.get(c["controller"]) != law:
+            continue
+        exp = c["experiment"]
+        if exp["kind"] == "step":
+            ref = {**STEP, "step_amplitude": exp["amplitude"]}
+        else:
+            ref = {**SINE, "sine_amplitude": exp["amplitude"], "frequency": exp["frequency"]}
+        box = _box_text(c["box"])
+        verdict = _verdict_sentence(c, box)
+        out.append(
+            ParameterSet(
+                name=f"tuned-{c['gain_set']}-{law}",
+                description=f"The robust study's {LAW_NAMES[law]} (worst-case Nelder-Mead, gain set "
+                f"'{c['gain_set']}' of results/robust/tuning.json) on its nominal plant (gravity on, payload m_link = "
+                f"{c['nominal_plant']['m_link']:g} kg) and experiment. {verdict} (h = {c['loop']['h']:g} s, "
+                "results/robust/certificate.json, docs/certificate.md).",
+                values={
+                    **_prefixed("reference", ref),
+                    **_prefixed("controller", c["gains"]),
+                    **_prefixed("plant", c["nominal_plant"]),
+                },
+                stop_time=float(exp["horizon"]),
+                step_size=float(c["loop"]["h"]),
+            )
+        )
+    return out
+
+
+def axis_system(law: str, summary: list[dict] | None = None, certificates: list[dict] | None = None) -> System:
     """The single-link loop with the per-law controller of ``law`` ("ppi", "ndc", "sliding-mode")."""
     suffix = {"ppi": "", "ndc": "-NDC", "sliding-mode": "-SlidingMode"}[law]
     if law == "sliding-mode":
@@ -190,7 +243,12 @@ def axis_system(law: str, summary: list[dict] | None = None) -> System:
             ),
         ]
     else:
-        sets = [_paper1("table2", law), _paper1("table3", law), *tuned_sets(summary or [], law)]
+        sets = [
+            _paper1("table2", law),
+            _paper1("table3", law),
+            *tuned_sets(summary or [], law),
+            *robust_sets(certificates or [], law),
+        ]
     return System(
         name=f"FlexibleJointAxis{suffix.replace('-', '')}",
         description=f"Single-link flexible-joint axis (paper 1) in closed loop with the {LAW_NAMES[law]} "
@@ -242,5 +300,9 @@ def arm_system(model_based: bool = False) -> System:
     )
 
 
-def all_systems(summary: list[dict] | None = None) -> list[System]:
-    return [*(axis_system(law, summary) for law in LAW_FMUS), arm_system(), arm_system(model_based=True)]
+def all_systems(summary: list[dict] | None = None, certificates: list[dict] | None = None) -> list[System]:
+    return [
+        *(axis_system(law, summary, certificates) for law in LAW_FMUS),
+        arm_system(),
+        arm_system(model_based=True),
+    ]

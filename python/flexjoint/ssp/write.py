@@ -175,6 +175,9 @@ def package(system: System, fmu_dir: Path, out: Path) -> Path:
     return path
 
 
-def build_all(fmu_dir: Path, out: Path, summary: Path | None = None) -> list[Path]:
+def build_all(fmu_dir: Path, out: Path, summary: Path | None = None, certificates: Path | None = None) -> list[Path]:
+    """Every package; the tuned-* sets from the reproduction's summary.json and the robust study's
+    certificate.json where they are there."""
     rows = json.loads(summary.read_text()) if summary is not None and summary.is_file() else []
-    return [package(s, fmu_dir, out) for s in all_systems(rows)]
+    certs = json.loads(certificates.read_text()) if certificates is not None and certificates.is_file() else []
+    return [package(s, fmu_dir, out) for s in all_systems(rows, certs)]
