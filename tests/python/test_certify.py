@@ -214,9 +214,11 @@ def test_a_budget_too_small_leaves_the_box_undecided():
 
 # ---- the flexible-joint loop through the plant FMU --------------------------------------------
 
-# The robust P-PI the study's tuner reaches from both starts (README, "Robust gains"): an input
-# here, the gain set whose certificate the study reports.
+# The robust gains the study's tuner reaches (README, "Robust gains"; results/robust/tuning.json of
+# the reduced study, robust-from-paper): inputs here, the gain sets whose certificates it reports.
 ROBUST_PPI = {"kpp": 6.68, "kvp": 0.656, "kvi": 1.63}
+ROBUST_NDC = {"Kp": 6.428084729475842, "Ki": 9.360293424793138, "Kd": -0.7244692833167763,
+              "Kn": 1.1261296176689326, "beta": -125.8796483283383}  # fmt: skip
 
 
 @pytest.fixture(scope="module")
@@ -272,12 +274,15 @@ def test_paper_table2_ndc_gets_a_counterexample_and_never_a_certificate(default_
             assert family.rho(0.5 * (c.low + c.high)) >= 1.0
 
 
-def test_the_robust_ppi_is_certified_and_stable_at_10000_random_plants(default_set):
-    from flexjoint.paper import PPI
+@pytest.mark.parametrize("law", ["robust P-PI", "robust NDC"])
+def test_the_robust_gains_are_certified_and_stable_at_10000_random_plants(default_set, law):
+    from flexjoint.paper import NDC, PPI
 
     uset, e = default_set, default_set.experiment
-    family = LoopFamily.of_study(PPI, ROBUST_PPI, uset)
-    cert = certify(family, max_cells=2000, extra_points=[_nominal(uset)])
+    controller, gains = (PPI, ROBUST_PPI) if law == "robust P-PI" else (NDC, ROBUST_NDC)
+    family = LoopFamily.of_study(controller, gains, uset)
+    assert family.integrator  # e* = 0: the closed-form loop below needs no equilibrium
+    cert = certify(family, max_cells=8000, extra_points=[_nominal(uset)])
     assert cert.verdict == "certified", (cert.verdict, cert.undecided_volume_fraction, cert.counterexample)
     assert cert.undecided_volume_fraction == 0.0
     # the certified cells tile the box
@@ -286,8 +291,7 @@ def test_the_robust_ppi_is_certified_and_stable_at_10000_random_plants(default_s
     rng = np.random.default_rng(23)
     worst = 0.0
     for x in rng.uniform(family.low, family.high, size=(10_000, len(family.low))):
-        plant = family.plant(x)
-        worst = max(worst, _independent_rho(PPI, linear.full_gains(PPI, ROBUST_PPI), plant, e.theta_eq, e.h))
+        worst = max(worst, _independent_rho(controller, family.gains, family.plant(x), e.theta_eq, e.h))
     assert worst < 1.0
 
 
