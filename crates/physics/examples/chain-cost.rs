@@ -1,6 +1,7 @@
 //! The generic chain's cost per evaluation for n = 1..8 links: the state derivative (ABA), one
 //! directional derivative (ABA on dual numbers), the whole Jacobian (5n directions), M(q) (CRBA),
-//! and the growth exponent fitted over n = 2..8; FlexibleJointArm2's hand-expanded formulas beside. Plain wall-clock medians of repeated batches:
+//! and the growth exponent fitted over n = 2..8; FlexibleJointArm2's hand-expanded formulas
+//! beside. Plain wall-clock medians of repeated batches:
 //!
 //!     cargo run --release -p physics --example chain-cost
 use physics::chain::Chain;
