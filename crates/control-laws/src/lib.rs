@@ -6,6 +6,7 @@
 #![forbid(unsafe_code)]
 
 pub mod arm2;
+pub mod arm_n;
 pub mod sampled;
 pub mod single_link;
 pub mod table;

@@ -16,7 +16,8 @@
 //! (Featherstone, *Rigid Body Dynamics Algorithms*, 2008, ch. 2, restricted to the plane):
 //!
 //! - forward dynamics by the articulated-body algorithm (ABA, ch. 7): O(n);
-//! - M(q) by the composite-rigid-body algorithm (CRBA, ch. 6): O(n²);
+//! - M(q) by the composite-rigid-body algorithm (CRBA, ch. 6): O(n²), and the Christoffel-form
+//!   Coriolis matrix from its derivatives: O(n³);
 //! - C(q, q')q' + g(q) by the recursive Newton–Euler algorithm (RNEA, ch. 5): O(n);
 //! - directional derivatives of the state derivative by running the ABA on dual numbers
 //!   ([`crate::dual`]): O(n) per direction, exact to rounding.
@@ -229,15 +230,15 @@ impl Chain {
     }
 
     /// M(q) (row major, n × n) by the composite-rigid-body algorithm.
-    pub fn mass_matrix(&self, q: &[f64], m: &mut [f64]) {
+    pub fn mass_matrix<T: Scalar>(&self, q: &[T], m: &mut [T]) {
         let n = self.n();
         assert_eq!(m.len(), n * n);
         let kin = self.kinematics(q);
-        let mut composite = [[0.0; 3]; 3];
+        let mut composite = [zero3::<T>(); 3];
         for j in (0..n).rev() {
             for (r, row) in composite.iter_mut().enumerate() {
                 for (col, x) in row.iter_mut().enumerate() {
-                    *x += kin.inertia[j][r][col];
+                    *x = *x + kin.inertia[j][r][col];
                 }
             }
             let f = mul33(&composite, kin.s[j]);
@@ -247,6 +248,43 @@ impl Chain {
                 m[j * n + i] = mij;
             }
         }
+    }
+
+    /// The Coriolis matrix C(q, q') (row major) in Christoffel form,
+    /// C_ij = Σ_k ½ (∂M_ij/∂q_k + ∂M_ik/∂q_j − ∂M_jk/∂q_i) q'_k, so that Ṁ − 2C is skew-symmetric
+    /// (what the model-based law needs: C times a vector other than q'). ∂M/∂q_k from the CRBA on
+    /// dual numbers: O(n³).
+    pub fn coriolis_matrix(&self, q: &[f64], dq: &[f64], c: &mut [f64]) {
+        let n = self.n();
+        assert!(n <= MAX_LINKS && c.len() == n * n);
+        let mut dm = [[0.0; MAX_LINKS * MAX_LINKS]; MAX_LINKS];
+        let mut qd = [Dual::default(); MAX_LINKS];
+        let mut m = [Dual::default(); MAX_LINKS * MAX_LINKS];
+        for (k, dmk) in dm[..n].iter_mut().enumerate() {
+            for (i, x) in qd[..n].iter_mut().enumerate() {
+                *x = Dual::new(q[i], if i == k { 1.0 } else { 0.0 });
+            }
+            self.mass_matrix(&qd[..n], &mut m[..n * n]);
+            for (d, mm) in dmk[..n * n].iter_mut().zip(&m[..n * n]) {
+                *d = mm.eps;
+            }
+        }
+        for i in 0..n {
+            for j in 0..n {
+                let mut x = 0.0;
+                for (k, dqk) in dq.iter().enumerate() {
+                    x += 0.5 * (dm[k][i * n + j] + dm[j][i * n + k] - dm[i][j * n + k]) * dqk;
+                }
+                c[i * n + j] = x;
+            }
+        }
+    }
+
+    /// The gravity torques g(q) (Newton–Euler at rest).
+    pub fn gravity(&self, q: &[f64], g: &mut [f64]) {
+        let zero = [0.0; MAX_LINKS];
+        let n = self.n();
+        self.inverse_dynamics(q, &zero[..n], &zero[..n], g);
     }
 
     /// Whether M(q) is positive definite (a Cholesky factorisation succeeds with positive pivots).

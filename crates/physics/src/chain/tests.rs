@@ -351,3 +351,44 @@ fn bad_parameters_are_refused_with_their_name() {
     let massless = Chain { links: vec![Link { m: 0.0, i: 0.0, ..Link::DEFAULT }; 2], g: 9.81 };
     assert!(!massless.positive_definite_at(&[0.1, 0.2]));
 }
+
+#[test]
+fn the_coriolis_matrix_gives_cq_and_makes_mdot_minus_2c_skew() {
+    let mut rng = Rng(31);
+    for n in 1..=8 {
+        let chain = varied(n, &mut rng);
+        let y = state(n, &mut rng);
+        let (q, dq) = (&y[..n], &y[n..2 * n]);
+        let mut c = vec![0.0; n * n];
+        chain.coriolis_matrix(q, dq, &mut c);
+        let c_ref = lagrangian_coriolis(&chain, q, dq);
+        let mut grav = vec![0.0; n];
+        chain.gravity(q, &mut grav);
+        let g_ref = lagrangian_gravity(&chain, q);
+        for i in 0..n {
+            let cq: f64 = (0..n).map(|j| c[i * n + j] * dq[j]).sum();
+            assert!(close(cq, c_ref[i], 1e-11), "n = {n}: (C q')_{i} {cq} vs {}", c_ref[i]);
+            assert!(close(grav[i], g_ref[i], 1e-12));
+        }
+        // Ṁ = Σ_k ∂M/∂q_k q'_k, from the CRBA on dual numbers along q'
+        let qd: Vec<Dual> = (0..n).map(|i| Dual::new(q[i], dq[i])).collect();
+        let mut m = vec![Dual::default(); n * n];
+        chain.mass_matrix(&qd, &mut m);
+        for i in 0..n {
+            for j in 0..n {
+                let a = m[i * n + j].eps - 2.0 * c[i * n + j];
+                let b = m[j * n + i].eps - 2.0 * c[j * n + i];
+                assert!((a + b).abs() <= 1e-11 * (a.abs() + 1.0), "n = {n}: (Ṁ − 2C) not skew at {i},{j}");
+            }
+        }
+    }
+    // and at n = 2 it is FlexibleJointArm2's
+    let p = ArmParams::DEFAULT;
+    let (q, dq) = ([0.4, 1.1], [-0.8, 2.3]);
+    let mut c = [0.0; 4];
+    Chain::uniform(2).coriolis_matrix(&q, &dq, &mut c);
+    let c_ref = p.coriolis_matrix(&Vector2::new(q[0], q[1]), &Vector2::new(dq[0], dq[1]));
+    for (k, v) in c.iter().enumerate() {
+        assert!(close(*v, c_ref[(k / 2, k % 2)], 1e-13), "C[{k}] {v} vs {}", c_ref[(k / 2, k % 2)]);
+    }
+}
