@@ -274,24 +274,35 @@ def test_paper_table2_ndc_gets_a_counterexample_and_never_a_certificate(default_
             assert family.rho(0.5 * (c.low + c.high)) >= 1.0
 
 
-@pytest.mark.parametrize("law", ["robust P-PI", "robust NDC"])
-def test_the_robust_gains_are_certified_and_stable_at_10000_random_plants(default_set, law):
+@pytest.mark.parametrize("law", ["robust P-PI", "robust NDC", "sliding study"])
+def test_the_study_s_certified_gains_are_stable_at_10000_random_plants(default_set, law):
+    # The robust gains and the sliding study's law are certified over the default box; ρ at 10 000
+    # random plants of it: from the closed-form loop for the laws with an integrator, from the
+    # study's own verdict for the sliding mode (whose equilibrium moves with the payload).
     from flexjoint.paper import NDC, PPI
+    from flexjoint.robust.gainsets import SLIDING_STUDY_PHI
 
     uset, e = default_set, default_set.experiment
-    controller, gains = (PPI, ROBUST_PPI) if law == "robust P-PI" else (NDC, ROBUST_NDC)
+    controller, gains = {
+        "robust P-PI": (PPI, ROBUST_PPI),
+        "robust NDC": (NDC, ROBUST_NDC),
+        "sliding study": (linear.SMC, {**linear.FMU_DEFAULTS[linear.SMC], "phi": SLIDING_STUDY_PHI}),
+    }[law]
     family = LoopFamily.of_study(controller, gains, uset)
-    assert family.integrator  # e* = 0: the closed-form loop below needs no equilibrium
     cert = certify(family, max_cells=8000, extra_points=[_nominal(uset)])
     assert cert.verdict == "certified", (cert.verdict, cert.undecided_volume_fraction, cert.counterexample)
     assert cert.undecided_volume_fraction == 0.0
     # the certified cells tile the box
     volume = sum(float(np.prod(c.high - c.low)) for c in cert.cells if c.status == "certified")
     assert volume == pytest.approx(float(np.prod(family.high - family.low)), rel=1e-12)
+
+    def rho(x):
+        if family.integrator:
+            return _independent_rho(controller, family.gains, family.plant(x), e.theta_eq, e.h)
+        return linear.verdict(controller, gains, family.plant(x), e.theta_eq, e.h)["rho"]
+
     rng = np.random.default_rng(23)
-    worst = 0.0
-    for x in rng.uniform(family.low, family.high, size=(10_000, len(family.low))):
-        worst = max(worst, _independent_rho(controller, family.gains, family.plant(x), e.theta_eq, e.h))
+    worst = max(rho(x) for x in rng.uniform(family.low, family.high, size=(10_000, len(family.low))))
     assert worst < 1.0
 
 
@@ -328,3 +339,32 @@ def test_every_cell_s_bound_holds_at_random_plants_inside_it(default_set, law):
         assert bound >= family.rho(0.5 * (lo + hi))
         for x in rng.uniform(lo, hi, size=(20, len(lo))):
             assert rho(x) <= bound, (lo, hi, x)
+
+
+def test_cells_across_the_sliding_layer_s_edge_bound_both_sides(default_set):
+    # With φ = 1 rad/s the sliding mode's linearisation jumps where the payload carries e* across
+    # the layer's edge (m_link ≈ 0.076 kg here): a cell across it is enclosed piece by piece, and
+    # its bound holds at plants on either side.
+    from flexjoint.robust.gainsets import SLIDING_STUDY_PHI
+
+    uset, e = default_set, default_set.experiment
+    gains = {**linear.FMU_DEFAULTS[linear.SMC], "phi": SLIDING_STUDY_PHI}
+    family = LoopFamily.of_study(linear.SMC, gains, uset)
+    g = family.gains
+    edge = g["phi"] * g["kv_s"] / g["kp_s"]  # e* at the edge: α e* = φ
+    rng = np.random.default_rng(11)
+    width = family.high - family.low
+    sides = set()
+    for _ in range(12):
+        size = width * 10.0 ** rng.uniform(-3, -1.5)
+        lo = family.low + (width - size) * rng.uniform(size=len(width))
+        lo[0], size[0] = 0.074, 0.004  # across the edge in m_link
+        hi = lo + size
+        enc = family.enclose(lo, hi)
+        assert enc.others, "a cell across the edge has a piece on each side"
+        bound = enc.bound()
+        for x in rng.uniform(lo, hi, size=(30, len(lo))):
+            v = linear.verdict(linear.SMC, gains, family.plant(x), e.theta_eq, e.h)
+            sides.add(v["e_eq"] > edge)
+            assert v["rho"] <= bound, (lo, hi, x)
+    assert sides == {False, True}, "plants on both sides were checked"

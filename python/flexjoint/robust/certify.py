@@ -158,16 +158,19 @@ def expm_enclosure(z_c: np.ndarray, d: np.ndarray, u: np.ndarray) -> tuple[np.nd
 @dataclass(frozen=True)
 class Enclosure:
     """Every loop matrix of the cell is mc + Σ_k t_k J_k + R with t_k ∈ [−1, 1], |R| ≤ dm (the J_k:
-    ``directions``; none: |M(p) − mc| ≤ dm); mc is the loop matrix at its centre. ``spread``, where
-    given: per uncertain parameter, how far that parameter alone moves the entries (for the split)."""
+    ``directions``; none: |M(p) − mc| ≤ dm), or one of ``others``'s; mc is the loop matrix at its
+    centre. ``spread``, where given: per uncertain parameter, how far that parameter alone moves the
+    entries (for the split)."""
 
     mc: np.ndarray
     dm: np.ndarray
     directions: tuple = ()
     spread: tuple | None = None
+    others: tuple = ()  # the enclosures of the cell's other pieces (where the law jumps), if any
 
     def bound(self) -> float:
-        return spectral_radius_bound(self.mc, self.dm, self.directions)
+        own = spectral_radius_bound(self.mc, self.dm, self.directions)
+        return max([own, *(o.bound() for o in self.others)])
 
 
 class LoopFamily:
@@ -259,17 +262,20 @@ class LoopFamily:
         p["G"] = p["m_link"] * p["g"] * p["d_link"] * 0.5
         return p
 
-    def _law_range(self, e: Interval) -> tuple[list[Interval], float, np.ndarray]:
-        """The law's F row over the equilibria e (τ = −F x + gain·q), with its gain and L."""
+    def _law_parts(self, e: Interval) -> tuple[list[tuple[Interval, list[Interval]]], float]:
+        """The law's F row (τ = −F x + gain·q) over the equilibria e, in pieces on which it is
+        continuous: [(the piece of e, F over it)], and the integrator's gain. Every e of the
+        interval is in a piece whose F holds there."""
         g = self.gains
-        f_c, gain, l_row = linear.law_matrices(self.controller, g, e.mid, self.vf)
+        f_c, gain, _ = linear.law_matrices(self.controller, g, e.mid, self.vf)
         if self.controller in (NDC, PPI):
             f = [Interval.point(v) for v in f_c]
             if self.controller == NDC and not self.integrator:
                 f[3] = g["Kd"] + g["Kn"] * (1.0 + tanh((-g["beta"]) * e.square()))
-            return f, gain, l_row
+            return [(e, f)], gain
         # the sliding mode, for e ≥ 0 (s = αe ≥ 0): inside the layer (s ≤ φ), outside it (s > φ)
-        # and, for the relay (φ = 0), s = 0, where linear.py takes no switching term
+        # and, for the relay (φ = 0), s = 0, where linear.py takes no switching term. Its
+        # linearisation jumps at the layer's edge: the two sides are separate pieces.
         kp, kv, phi, k2 = g["kp_s"], g["kv_s"], g["phi"], g["K2"]
         alpha = Interval.point(kp) / kv
         parts = []
@@ -281,21 +287,21 @@ class LoopFamily:
             return g["gamma1"] + 2.0 * g["gamma2"] * x
 
         if phi > 0.0:
-            edge = phi / alpha  # e at the layer's edge, enclosed
+            edge = phi / alpha  # e at the layer's edge, enclosed: e ≤ edge.hi inside, ≥ edge.lo outside
             if e.lo <= edge.hi:
                 x = Interval(e.lo, min(e.hi, edge.hi))
-                parts.append((alpha / phi * rho(x) + alpha * x / phi * drho(x), rho(x) / phi))
+                parts.append((x, alpha / phi * rho(x) + alpha * x / phi * drho(x), rho(x) / phi))
             if e.hi >= edge.lo:
-                parts.append((drho(Interval(max(e.lo, edge.lo), e.hi)), Interval.point(0.0)))
+                x = Interval(max(e.lo, edge.lo), e.hi)
+                parts.append((x, drho(x), Interval.point(0.0)))
         else:
             if e.hi > 0.0:
-                parts.append((drho(e), Interval.point(0.0)))
+                parts.append((e, drho(e), Interval.point(0.0)))
             if e.lo <= 0.0:
-                parts.append((Interval.point(0.0), Interval.point(0.0)))
-        d_e = Interval.hull(*(a for a, _ in parts))
-        d_ed = Interval.hull(*(b for _, b in parts))
-        a_e, a_ed = kp + d_e, kv + d_ed
-        return [a_e, a_ed - k2, Interval.point(0.0), Interval.point(k2)], gain, l_row
+                parts.append((Interval(e.lo, min(e.hi, 0.0)), Interval.point(0.0), Interval.point(0.0)))
+        return [
+            (x, [kp + d_e, kv + d_ed - k2, Interval.point(0.0), Interval.point(k2)]) for x, d_e, d_ed in parts
+        ], gain
 
     def enclose(self, lo, hi) -> Enclosure | None:
         """The cell's enclosure, or None where the method does not apply (see why_not).
@@ -325,6 +331,31 @@ class LoopFamily:
             e = Interval(max(0.0, e_lo - 1e-12 - 1e-9 * e_lo), min(self.theta_eq, e_hi + 1e-12 + 1e-9 * e_hi))
             if not (e.lo <= e_c <= e.hi):
                 raise AssertionError(f"the centre's equilibrium {e_c} is outside the cell's range [{e.lo}, {e.hi}]")
+        parts, gain = self._law_parts(e)
+        pieces = [self._enclose_piece(lo, hi, xc, mc, e_c, piece, f, gain) for piece, f in parts]
+        if len(pieces) > 1:  # the worst piece leads (its spread chooses the split)
+            pieces.sort(key=lambda enc: -enc.bound())
+        return Enclosure(pieces[0].mc, pieces[0].dm, pieces[0].directions, pieces[0].spread, tuple(pieces[1:]))
+
+    def _enclose_piece(self, lo, hi, xc, mc, e_c, e: Interval, f: list[Interval], gain: float) -> Enclosure:
+        """The enclosure over the cell's plants whose equilibrium lies in e, where the law's F is f.
+        Its anchor is the centre's plant at the point of e nearest its equilibrium (the centre
+        itself when e holds it): any point of the (plant, e*) box serves the mean-value form."""
+        e_a = min(max(float(e_c), e.lo), e.hi)
+        f_c, _, l_row = linear.law_matrices(self.controller, self.gains, e_a, self.vf)
+        if e_a != e_c or not all(fi.lo <= v <= fi.hi for fi, v in zip(f, f_c, strict=True)):
+            # the loop matrix at (centre, e_a) with F at the middle of this piece's (the law at e_a
+            # itself may be the other side's), assembled as linear.matrices does
+            f_c = np.array([fi.mid for fi in f])
+            a_c, b_c = plant_matrices(self.plant(xc), self.theta_eq - e_a)
+            z = np.zeros((5, 5))
+            z[:4, :4], z[:4, 4:] = a_c, b_c
+            ez = expm(z * self.h)
+            top = ez[:4, :4] - ez[:4, 4:] @ f_c[None, :]
+            mc = (
+                top if gain == 0.0 else np.block([[top, ez[:4, 4:] * gain], [self.h * l_row[None, :], np.ones((1, 1))]])
+            )
+        e_c = e_a
         # the normalised variables: the parameters of non-zero width, then e* if it moves
         radius = np.maximum(hi - xc, xc - lo) * (1.0 + 4 * EPS)
         slot = {k: i for i, k in enumerate(k for k in range(len(xc)) if radius[k] > 0.0)}
@@ -379,8 +410,6 @@ class LoopFamily:
             )
             firsts.append(big[:5, 5:])
             rests.append((eps + delta)[:5, 5:])
-        f, gain, _ = self._law_range(e)
-        f_c = linear.law_matrices(self.controller, self.gains, e_c, self.vf)[0]
         a_fc = np.abs(f_c)
         d_f = np.array([max(fi.hi - fc, fc - fi.lo, 0.0) for fi, fc in zip(f, f_c, strict=True)]) * (1.0 + 4 * EPS)
         n = mc.shape[0]
