@@ -33,8 +33,8 @@ case " $* " in
 esac
 # The robust study over plant uncertainty (python -m flexjoint robust run, on a Dask LocalCluster)
 # follows the reproduction, into <out>/robust/, with the reproduction's tuned gains as one of its
-# starts. ROBUST chooses its size: reduced (default: 257 plants, about a minute), full (4097
-# plants), quick (default with --quick or FLEXJOINT_QUICK=1) or off.
+# starts. ROBUST chooses its size: reduced (default: 257 plants and the certifier, about a minute
+# and a half), full (4097 plants), quick (default with --quick or FLEXJOINT_QUICK=1) or off.
 robust="${ROBUST:-}"
 if [ -z "$robust" ]; then
     robust=reduced
