@@ -660,6 +660,17 @@ def certify_task(bundle, spec: CertifySpec) -> dict:
     }
 
 
+def verdict_text(record: dict) -> str:
+    """A record's verdict in words: "certified", "counterexample, ρ = … at m_link = …, …" or
+    "undecided, … % of the box open"."""
+    if record["verdict"] == "counterexample":
+        plant = ", ".join(f"{k} = {record['counterexample'][k]:.5g}" for k in record["box"])
+        return f"counterexample, ρ = {record['counterexample_rho']:.6g} at {plant}"
+    if record["verdict"] == "undecided":
+        return f"undecided, {100 * record['undecided_volume_fraction']:.3g} % of the box open"
+    return record["verdict"]
+
+
 __all__ = [
     "Certificate",
     "CertifySpec",
@@ -671,4 +682,5 @@ __all__ = [
     "expm_enclosure",
     "perron_upper",
     "spectral_radius_bound",
+    "verdict_text",
 ]

@@ -127,6 +127,7 @@ def cmd_study(a) -> int:
 
 
 def cmd_certify(a) -> int:
+    from .certify import verdict_text
     from .study import certify_only
 
     o = options(a)
@@ -134,14 +135,7 @@ def cmd_certify(a) -> int:
     _repack_ssp(o)
     print(f"certificates: {result['files']['dir']}/certificate.json  ({result['timing']['total_s']:.1f} s)")
     for c in result["certificates"]:
-        extra = (
-            f"  ρ = {c['counterexample_rho']:.6g}"
-            if c["verdict"] == "counterexample"
-            else f"  {100 * c['undecided_volume_fraction']:.3g} % open"
-            if c["verdict"] == "undecided"
-            else ""
-        )
-        print(f"  {c['gain_set']:>28} {c['controller']:<17} {c['verdict']}{extra}")
+        print(f"  {c['gain_set']:>28} {c['controller']:<17} {verdict_text(c)}")
     return 0
 
 

@@ -22,7 +22,7 @@ import numpy as np
 from ..formatting import json_clean
 from ..paths import CONTROLLER_FMU, PLANT_FMU, RESULTS
 from . import gainsets, linear
-from .certify import CertifySpec, certify_task
+from .certify import CertifySpec, certify_task, verdict_text
 from .evaluation import Case, FmuBundle, make_batches, sort_records
 from .execution import ProgressBar, executor
 from .tuner import TuneProgress, TuneSpec, robust_tune
@@ -229,22 +229,8 @@ def _certify_all(o: Options, p: dict, ex, cases: list) -> list[dict]:
     _log(o, f"[robust] certifying {len(specs)} gain sets over the whole box (at most {o.certify_cells} cells each)")
     out = ex.map_tasks(certify_task, specs)
     for c in out:
-        extra = (
-            f", ρ = {c['counterexample_rho']:.6g} at {_plant_text(c['counterexample'], c['box'])}"
-            if c["verdict"] == "counterexample"
-            else f", {100 * c['undecided_volume_fraction']:.2g} % of the box open"
-            if c["verdict"] == "undecided"
-            else ""
-        )
-        _log(
-            o,
-            f"[robust]   {c['gain_set']}/{linear.SHORT[c['controller']]}: {c['verdict']}{extra} ({c['wall_s']:.1f} s)",
-        )
+        _log(o, f"[robust]   {c['gain_set']}/{linear.SHORT[c['controller']]}: {verdict_text(c)} ({c['wall_s']:.1f} s)")
     return out
-
-
-def _plant_text(plant: dict, box: dict) -> str:
-    return ", ".join(f"{k} = {plant[k]:.5g}" for k in box)
 
 
 def run(o: Options, tune: bool = False, evaluate_sets: bool = True) -> dict:
