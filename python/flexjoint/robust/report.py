@@ -487,6 +487,15 @@ def _markdown(p: dict, cases, summaries, tunings, info, timing, o, figures: list
     return "\n".join(lines)
 
 
+def write_certificates(out: Path, certificates: list[dict], figures: bool) -> list[str]:
+    """certificate.json and, with ``figures``, the partition figure; the figures written."""
+    (out / "certificate.json").write_text(_dump(certificates))
+    written: list[str] = []
+    if figures:
+        certificate_figure(out, certificates, written)
+    return written
+
+
 def write(out: Path, p: dict, cases, records, summaries, tunings, info, timing, o, certificates=()) -> dict:
     out.mkdir(parents=True, exist_ok=True)
     uset = p["set"]
@@ -510,8 +519,6 @@ def write(out: Path, p: dict, cases, records, summaries, tunings, info, timing, 
         (out / "tuning.json").write_text(
             _dump([{k: v for k, v in t.to_dict(history=True).items() if k != "elapsed_s"} for t in tunings])
         )
-    if certificates:
-        (out / "certificate.json").write_text(_dump(list(certificates)))
     run_info = {
         "executor": info,
         "timing": timing,
@@ -520,10 +527,17 @@ def write(out: Path, p: dict, cases, records, summaries, tunings, info, timing, 
     }
     (out / "run.json").write_text(_dump(run_info))
     figures = write_figures(out, uset, cases, records, summaries, plants) if o.figures else []
-    if o.figures:
-        certificate_figure(out, list(certificates), figures)
+    if certificates:
+        figures += write_certificates(out, list(certificates), o.figures)
     (out / "report.md").write_text(_markdown(p, cases, summaries, tunings, info, timing, o, figures, certificates))
     return {"report": str(out / "report.md"), "dir": str(out), "figures": figures}
 
 
-__all__ = ["certificate_figure", "certificate_markdown", "evaluations_csv", "write", "write_figures"]
+__all__ = [
+    "certificate_figure",
+    "certificate_markdown",
+    "evaluations_csv",
+    "write",
+    "write_certificates",
+    "write_figures",
+]

@@ -19,7 +19,6 @@ from pathlib import Path
 
 import numpy as np
 
-from ..formatting import json_clean
 from ..paths import CONTROLLER_FMU, PLANT_FMU, RESULTS
 from . import gainsets, linear
 from .certify import CertifySpec, certify_task, verdict_text
@@ -223,6 +222,18 @@ def _tune_all(o: Options, p: dict, ex, starts: list) -> list:
     return results
 
 
+def _cases(sources: list) -> tuple[list[Case], dict[int, str]]:
+    """Cases from (name, controller, gains, source), each name × controller once, in order; and
+    each case's source."""
+    cases, case_sources, seen = [], {}, set()
+    for name, ctl, gains, source in sources:
+        if (name, ctl) not in seen:
+            seen.add((name, ctl))
+            cases.append(Case(len(cases), name, ctl, tuple(linear.full_gains(ctl, gains).items())))
+            case_sources[len(cases) - 1] = source
+    return cases, case_sources
+
+
 def _certify_all(o: Options, p: dict, ex, cases: list) -> list[dict]:
     """certificate.json's records, one per case in case order (one task per gain set)."""
     specs = [CertifySpec(c.index, c.gain_set, c.controller, c.gains, p["set"], o.certify_cells) for c in cases]
@@ -259,15 +270,9 @@ def run(o: Options, tune: bool = False, evaluate_sets: bool = True) -> dict:
             tunings = _tune_all(o, p, ex, p["starts"])
             timing["tune_s"] = time.perf_counter() - t1
         # the cases: evaluated sets, then the starts and the tuned sets (each name × controller once)
-        cases, seen = [], set()
         sources = [(s.name, s.controller, s.full(), s.source) for s in p["sets"] + p["starts"]]
         sources += [(r.name, r.controller, r.gains, f"robust Nelder-Mead from {r.start_name}") for r in tunings]
-        case_sources = {}
-        for name, ctl, gains, source in sources:
-            if (name, ctl) not in seen:
-                seen.add((name, ctl))
-                cases.append(Case(len(cases), name, ctl, tuple(linear.full_gains(ctl, gains).items())))
-                case_sources[len(cases) - 1] = source
+        cases, case_sources = _cases(sources)
         plants = p["plants"]
         batches = make_batches(cases, plants, p["set"].experiment, o.batch_size)
         n_eval = len(cases) * len(plants)
@@ -334,7 +339,7 @@ def certify_only(o: Options) -> dict:
     """``robust certify``: the certifier alone, on the gain sets named (as ``robust evaluate``)
     and a study's robust sets (its tuning.json); writes certificate.json and the partition figure
     under o.out, no co-simulation."""
-    from .report import certificate_figure, certificate_markdown
+    from .report import certificate_markdown, write_certificates
 
     t0 = time.perf_counter()
     p = prepare(o, tune=False, evaluate_sets=True)
@@ -347,11 +352,7 @@ def certify_only(o: Options) -> dict:
         sets += _tuned_sets(tuned, controllers)
     elif o.tuned_from:
         raise FileNotFoundError(f"{tuned}: no such file (a robust study's tuning.json)")
-    cases, seen = [], set()
-    for s in sets:
-        if (s.name, s.controller) not in seen:
-            seen.add((s.name, s.controller))
-            cases.append(Case(len(cases), s.name, s.controller, tuple(s.full().items())))
+    cases, _ = _cases([(s.name, s.controller, s.full(), s.source) for s in sets])
     ex = executor(
         p["bundle"], serial=o.serial, address=o.scheduler, workers=o.workers, connect_timeout=o.connect_timeout
     )
@@ -367,10 +368,7 @@ def certify_only(o: Options) -> dict:
         ex.close()
     out = Path(o.out)
     out.mkdir(parents=True, exist_ok=True)
-    (out / "certificate.json").write_text(json.dumps(json_clean(certificates), indent=1, allow_nan=False))
-    figures: list[str] = []
-    if o.figures:
-        certificate_figure(out, certificates, figures)
+    figures = write_certificates(out, certificates, o.figures)
     (out / "certificate.md").write_text(certificate_markdown(certificates, timing, figures))
     timing["total_s"] = time.perf_counter() - t0
     _log(o, f"[robust] certified in {timing['total_s']:.1f} s; {out / 'certificate.json'}")
