@@ -75,3 +75,41 @@ def test_every_returned_gain_set_is_stable_at_every_plant_of_the_set(tuned):
             v = analyse(t.controller, t.gains, exp, long_factor=20.0)
             assert v.stable, (t.controller, p.values, v.max_real_eig, v.sampled_spectral_radius, v.long_run)
             assert v.hurwitz_stable and v.sampled_spectral_radius < 1.0
+
+
+class _Recording:
+    """The serial executor, claiming `workers` workers, that records the batches it is given."""
+
+    kind = "serial"
+
+    def __init__(self, inner, workers: int):
+        self.inner, self.workers, self.batches = inner, workers, []
+
+    def map_batches(self, batches, progress=None, on_result=None):
+        self.batches.append(len(batches))
+        return self.inner.map_batches(batches, progress, on_result)
+
+
+def test_the_tuning_path_does_not_depend_on_the_batches(tmp_path):
+    """One batch per worker, or one per evaluation when as many tunings share the executor: the
+    same costs at every evaluation, so the same path."""
+    from flexjoint.paths import CONTROLLER_FMU, PLANT_FMU
+    from flexjoint.robust import linear
+    from flexjoint.robust.evaluation import FmuBundle
+    from flexjoint.robust.execution import SerialExecutor
+    from flexjoint.robust.tuner import TuneSpec, robust_tune
+    from flexjoint.robust.uncertainty import load
+
+    (tmp_path / "set.toml").write_text(SET)
+    uset = load(tmp_path / "set.toml")
+    plants = uset.tuning_plants()
+    bundle = FmuBundle.from_files(PLANT_FMU, CONTROLLER_FMU)
+    spec = TuneSpec("robust-from-paper", PPI, "paper", linear.full_gains(PPI, TABLE_2[PPI]), linear.TUNED_GAINS[PPI])
+    runs = {}
+    for concurrent in (1, 3):
+        ex = _Recording(SerialExecutor(bundle), workers=3)
+        result = robust_tune(spec, plants, uset.experiment, ex, maxfev=25, concurrent=concurrent)
+        runs[concurrent] = (result.history, result.gains, set(ex.batches))
+    assert runs[1][2] == {3} and runs[3][2] == {1}  # 6 plants: 3 batches of 2, or 1 of 6
+    assert runs[1][0] == runs[3][0] and len(runs[1][0]) >= 25
+    assert runs[1][1] == runs[3][1]

@@ -210,10 +210,21 @@ def _tune_all(o: Options, p: dict, ex, starts: list) -> list:
         f"(corners + a fixed sample), at most {o.budget} evaluations each",
     )
 
-    def one(spec):
-        return robust_tune(spec, p["tuning_plants"], exp, ex, maxfev=o.budget, min_decay=o.min_decay, progress=progress)
+    together = 1 if ex.kind == "serial" else len(specs)
 
-    if ex.kind == "serial" or len(specs) == 1:
+    def one(spec):
+        return robust_tune(
+            spec,
+            p["tuning_plants"],
+            exp,
+            ex,
+            maxfev=o.budget,
+            min_decay=o.min_decay,
+            progress=progress,
+            concurrent=together,
+        )
+
+    if together == 1:
         results = [one(s) for s in specs]
     else:  # concurrent tunings keep every worker busy; each is deterministic on its own
         with concurrent.futures.ThreadPoolExecutor(max_workers=len(specs)) as threads:

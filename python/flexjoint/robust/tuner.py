@@ -17,11 +17,13 @@ roughly monotone in payload and stiffness, so the maximum sits on or near a corn
 contains; the max is not smooth, which Nelder-Mead, using no derivatives, tolerates. The mean over
 P is reported beside it, so the price of the worst case in typical performance is visible.
 
-The stability screen and the runs are batches on the executor, one per worker: each batch checks
-its plants' linear verdicts (a few 5×5 matrix exponentials each) and runs them only if all have the
-margin; the cost is the penalty if any batch reports a violation. (Runs of a batch whose plants pass
-are wasted when another batch's do not; that happens only near the stability boundary.) A cost
-is a deterministic function of the gains, so a tuning's path does not depend on the executor or the number of workers.
+The stability screen and the runs are batches on the executor: one per worker, or fewer when
+several tunings share the executor (``concurrent``: with as many tunings as workers, one batch an
+evaluation). Each batch checks its plants' linear verdicts (a few 5×5 matrix exponentials each)
+and runs them only if all have the margin; the cost is the penalty if any batch reports a
+violation. (Runs of a batch whose plants pass are wasted when another batch's do not; that happens
+only near the stability boundary.) A cost is a deterministic function of the gains, so a tuning's
+path does not depend on the executor, the number of workers or the batches.
 """
 
 from __future__ import annotations
@@ -119,6 +121,7 @@ class RobustCost:
         ex,
         min_decay: float,
         progress: TuneProgress | None = None,
+        concurrent: int = 1,
     ):
         self.spec, self.plants, self.exp, self.ex, self.min_decay = spec, plants, exp, ex, min_decay
         self.fixed = {k: v for k, v in spec.start.items() if k not in spec.names}
@@ -129,7 +132,11 @@ class RobustCost:
         self.best = {"cost": math.inf, "gains": dict(spec.start), "worst": None, "mean": None, "feasible": False}
         self.simulated = 0
         self._cache: dict[tuple, tuple] = {}
-        self._per_batch = max(1, math.ceil(len(plants) / max(1, ex.workers)))
+        # Enough batches per evaluation to keep every worker busy, counting the other tunings that
+        # share the executor: with as many tunings as workers, one task per evaluation (each task
+        # costs a scheduler round trip and its own screen, so fewer is faster).
+        split = max(1, math.ceil(max(1, ex.workers) / max(1, concurrent)))
+        self._per_batch = max(1, math.ceil(len(plants) / split))
 
     def gains(self, x) -> dict:
         return {**self.fixed, **dict(zip(self.spec.names, map(float, x), strict=True))}
@@ -176,12 +183,13 @@ def robust_tune(
     maxfev: int = 300,
     min_decay: float = 0.1,
     progress: TuneProgress | None = None,
+    concurrent: int = 1,
     xatol: float = 1e-6,
     fatol: float = 1e-6,
 ) -> RobustTuneResult:
     """Nelder-Mead on J from ``spec.start`` (tuning.py's initial simplex); the best gain set found."""
     t0 = time.perf_counter()
-    cost = RobustCost(spec, plants, exp, ex, min_decay, progress)
+    cost = RobustCost(spec, plants, exp, ex, min_decay, progress, concurrent)
     x0 = np.array([float(spec.start[n]) for n in spec.names])
     g0 = cost.gains(x0)
     start_cost, start_worst, _, _ = cost._cache.setdefault(tuple(g0.values()), cost.evaluate(g0))
