@@ -23,12 +23,12 @@ def _decorate(ax, ylabel=None, xlabel=None, title=None, legend=False) -> None:
     ax.grid(alpha=0.3)
 
 
-def save_png(fig, out: Path, name: str, written: list[str]) -> None:
-    """Lays the figure out, writes it as out/name (110 dpi, as every PNG of the reports), closes it and
-    appends its name to ``written``."""
+def save_png(fig, out: Path, name: str, written: list[str], rect=(0.0, 0.0, 1.0, 1.0)) -> None:
+    """Lays the figure out within ``rect`` (figure fractions: left, bottom, right, top), writes it as
+    out/name (110 dpi, as every PNG of the reports), closes it and appends its name to ``written``."""
     import matplotlib.pyplot as plt
 
-    fig.tight_layout()
+    fig.tight_layout(rect=rect)
     fig.savefig(out / name, dpi=110)
     plt.close(fig)
     written.append(name)

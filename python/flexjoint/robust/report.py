@@ -196,6 +196,7 @@ def certificate_figure(out: Path, certificates: list[dict], written: list[str]) 
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib.collections import PolyCollection
     from matplotlib.patches import Patch, Rectangle
 
     if not certificates:
@@ -214,18 +215,14 @@ def certificate_figure(out: Path, certificates: list[dict], written: list[str]) 
         (x0, x1), (y0, y1) = c["box"][axes_names[0]], c["box"][axes_names[1]]
         ax.add_patch(Rectangle((x0, y0), x1 - x0, y1 - y0, facecolor="white", edgecolor="k", lw=0.8))
         for status in ("certified", "open", "counterexample"):  # later ones on top
-            for lo, hi, st in c["partition"]:
-                if st == status:
-                    ax.add_patch(
-                        Rectangle(
-                            (lo[ix], lo[iy]),
-                            hi[ix] - lo[ix],
-                            hi[iy] - lo[iy],
-                            facecolor=colour[st],
-                            edgecolor="k",
-                            lw=0.15,
-                        )
-                    )
+            # one collection per status: thousands of cells drawn as one artist, not one each
+            cells = [
+                ((lo[ix], lo[iy]), (hi[ix], lo[iy]), (hi[ix], hi[iy]), (lo[ix], hi[iy]))
+                for lo, hi, st in c["partition"]
+                if st == status
+            ]
+            if cells:
+                ax.add_collection(PolyCollection(cells, facecolors=colour[status], edgecolors="k", linewidths=0.15))
         if c["counterexample"]:
             ax.plot(c["counterexample"][axes_names[0]], c["counterexample"][axes_names[1]], "k*", ms=9)
         ax.set_xlim(x0, x1)
@@ -243,8 +240,7 @@ def certificate_figure(out: Path, certificates: list[dict], written: list[str]) 
         fontsize=8,
     )
     fig.suptitle(f"Box partition of the certifier, projected on ({axes_names[0]}, {axes_names[1]})", fontsize=9)
-    fig.tight_layout(rect=(0, 0.05, 1, 0.96))
-    save_png(fig, out, "certificate_partition.png", written)
+    save_png(fig, out, "certificate_partition.png", written, rect=(0, 0.05, 1, 0.96))
 
 
 def _verdict_text(c: dict) -> str:
