@@ -121,6 +121,23 @@ def test_the_exponential_s_enclosure_encloses_the_centre_too():
         assert np.all(np.abs(expm(z) - c) <= delta + eps)
 
 
+def test_a_stack_of_exponentials_is_enclosed_as_each_alone():
+    """expm_enclosures squares each matrix as often as its own norm asks, not the stack's largest:
+    the same bits as one matrix at a time, in a stack whose norms need 0 to 6 squarings."""
+    from flexjoint.robust.certify import expm_enclosure, expm_enclosures
+
+    rng = np.random.default_rng(4)
+    z_c = np.stack([rng.normal(size=(10, 10)) * scale for scale in (0.001, 0.02, 0.3, 1.0, 3.0)])
+    d = np.abs(z_c) * 1e-3 + 1e-9
+    u = np.abs(z_c) + d
+    stacked = expm_enclosures(z_c, d, u)
+    for i in range(len(z_c)):
+        for whole, alone in zip(stacked, expm_enclosure(z_c[i], d[i], u[i]), strict=True):
+            assert np.array_equal(whole[i], alone)
+    squarings = [max(0, math.ceil(math.log2(x.sum(axis=1).max() / 0.25))) for x in u]
+    assert squarings[0] == 0 and squarings[-1] >= 6
+
+
 def test_the_exponential_s_deviation_bound_holds_and_follows_the_centre():
     from scipy.linalg import expm
 

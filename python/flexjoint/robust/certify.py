@@ -114,13 +114,12 @@ def spectral_radius_bound(mc: np.ndarray, dm: np.ndarray, directions=()) -> floa
     return perron_upper((inverse @ core) * (1.0 + g))
 
 
-def _upper_block(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """[[a, b], [0, a]] for square a and b of one size (np.block's result, without its cost)."""
-    n = a.shape[0]
-    out = np.zeros((2 * n, 2 * n))
-    out[:n, :n] = a
-    out[:n, n:] = b
-    out[n:, n:] = a
+def _upper_blocks(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """[[a, b_i], [0, a]] for each b_i of a stack (k, n, n), a square (n, n)."""
+    k, n, _ = b.shape
+    out = np.zeros((k, 2 * n, 2 * n))
+    out[:, :n, :n] = out[:, n:, n:] = a
+    out[:, :n, n:] = b
     return out
 
 
@@ -144,21 +143,34 @@ def expm_enclosure(z_c: np.ndarray, d: np.ndarray, u: np.ndarray) -> tuple[np.nd
 
     Assumed, not proven: scipy's expm of the base step (||·|| ≤ 1/4) accurate to 10⁻¹² of its
     largest entry, and of the Van Loan block (non-negative) to a relative 10⁻¹⁰ (docs/certificate.md)."""
-    n = z_c.shape[0]
-    norm = float(np.max(u.sum(axis=1)))
-    s = max(0, math.ceil(math.log2(norm / 0.25))) if norm > 0.0 else 0
-    scale = 2.0**-s
-    base = expm(_upper_block(u * scale, d * scale))[:n, n:]
-    delta = base * (1.0 + 1e-10) + 1e-300
+    c, eps, delta = expm_enclosures(z_c[None], d[None], u[None])
+    return c[0], eps[0], delta[0]
+
+
+def expm_enclosures(z_c: np.ndarray, d: np.ndarray, u: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``expm_enclosure`` of each matrix of a stack (k, n, n), in one pass of numpy calls: the
+    same operations on each matrix, so the same bits as k calls (a cell's directions are one
+    stack; one call each cost more in numpy's per-call overhead than in arithmetic). Each matrix
+    keeps its own number of squarings s: matrix i is squared only while i's s is not reached."""
+    k, n, _ = z_c.shape
+    norm = u.sum(axis=2).max(axis=1)
+    s = np.array([max(0, math.ceil(math.log2(x / 0.25))) if x > 0.0 else 0 for x in norm.tolist()])
+    scale = np.ldexp(1.0, -s)[:, None, None]  # 2^-s, exact
+    block = np.zeros((k, 2 * n, 2 * n))
+    block[:, :n, :n] = block[:, n:, n:] = u * scale
+    block[:, :n, n:] = d * scale
+    delta = expm(block)[:, :n, n:] * (1.0 + 1e-10) + 1e-300
     c = expm(z_c * scale)
-    eps = np.full((n, n), 1e-12 * float(np.abs(c).max()))
+    eps = np.broadcast_to(1e-12 * np.abs(c).max(axis=(1, 2))[:, None, None], c.shape).copy()
     g = 1.0 + 2.0 * _gamma(4 * n)  # fl(AB) ≥ (1 − γ)AB for AB ≥ 0: (1 + 2γ)(1 − γ) ≥ 1
-    for _ in range(s):
-        ac = np.abs(c)
-        t_abs = ac + eps
-        delta = (delta @ (t_abs + delta) + t_abs @ delta) * g
-        eps = (eps @ ac + (ac + eps) @ eps + _gamma(n) * (ac @ ac)) * g
-        c = c @ c
+    for step in range(int(s.max(initial=0))):
+        i = np.flatnonzero(s > step)  # the matrices still to square
+        ci, ei, di = c[i], eps[i], delta[i]
+        ac = np.abs(ci)
+        t_abs = ac + ei
+        delta[i] = (di @ (t_abs + di) + t_abs @ di) * g
+        eps[i] = (ei @ ac + (ac + ei) @ ei + _gamma(n) * (ac @ ac)) * g
+        c[i] = ci @ ci
     return c, eps, delta
 
 
@@ -404,15 +416,18 @@ class LoopFamily:
             )
         d_z = np.maximum(np.maximum(z_hi - z_c, z_c - z_lo), 0.0) * (1.0 + 4 * EPS)
         u_z = np.maximum(np.maximum(np.abs(z_lo), np.abs(z_hi)), np.abs(z_c))
-        firsts, rests = [], []  # per variable: E_k (5×5, the derivative of e^Z at the centre), its spread
-        for v in range(nv):
-            zk_lo, zk_hi = z_iv[1 + v]
-            zk_c = 0.5 * (zk_lo + zk_hi)
-            d_k = np.maximum(np.maximum(zk_hi - zk_c, zk_c - zk_lo), 0.0) * (1.0 + 4 * EPS)
-            u_k = np.maximum(np.abs(zk_lo), np.abs(zk_hi))
-            big, eps, delta = expm_enclosure(_upper_block(z_c, zk_c), _upper_block(d_z, d_k), _upper_block(u_z, u_k))
-            firsts.append(big[:5, 5:])
-            rests.append((eps + delta)[:5, 5:])
+        # per variable: E_k (5×5, the derivative of e^Z at the centre) and its spread, all the
+        # variables' Van Loan blocks enclosed in one stack
+        zk_lo, zk_hi = z_iv[1:, 0], z_iv[1:, 1]
+        zk_c = 0.5 * (zk_lo + zk_hi)
+        d_k = np.maximum(np.maximum(zk_hi - zk_c, zk_c - zk_lo), 0.0) * (1.0 + 4 * EPS)
+        u_k = np.maximum(np.abs(zk_lo), np.abs(zk_hi))
+        firsts, rests = [], []
+        if nv:
+            big, eps, delta = expm_enclosures(
+                _upper_blocks(z_c, zk_c), _upper_blocks(d_z, d_k), _upper_blocks(u_z, u_k)
+            )
+            firsts, rests = list(big[:, :5, 5:]), list((eps + delta)[:, :5, 5:])
         a_fc = np.abs(f_c)
         d_f = np.array([max(fi.hi - fc, fc - fi.lo, 0.0) for fi, fc in zip(f, f_c, strict=True)]) * (1.0 + 4 * EPS)
         n = mc.shape[0]
@@ -683,6 +698,7 @@ __all__ = [
     "certify_task",
     "expm_deviation",
     "expm_enclosure",
+    "expm_enclosures",
     "perron_upper",
     "spectral_radius_bound",
     "verdict_text",
