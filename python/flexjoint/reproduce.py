@@ -244,33 +244,36 @@ def _log(s: Settings, text: str) -> None:
         print(text, file=sys.stderr, flush=True)
 
 
-def run_jobs(job_list: list[Job], workers: int, s: Settings) -> list[dict]:
-    """The jobs in `workers` processes (longest first); results in the order of `job_list`."""
+def run_jobs(job_list: list[Job], workers: int, s: Settings, pool=None) -> list[dict]:
+    """The jobs in `workers` processes (longest first), on ``pool`` if given; results in the order
+    of `job_list`."""
     results: dict[str, dict] = {}
     order = sorted(job_list, key=lambda j: -j.weight)
     t0 = time.perf_counter()
-    if workers <= 1:
+    if pool is None and workers <= 1:
         for i, job in enumerate(order, 1):
             results[job.id] = run_job(job)
             _log(s, f"[reproduce] {i}/{len(order)} {job.id} done ({time.perf_counter() - t0:.1f} s)")
-    else:
-        ctx = multiprocessing.get_context("spawn")
-        with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
-            futures = {pool.submit(run_job, job): job for job in order}
-            for i, future in enumerate(as_completed(futures), 1):
-                job = futures[future]
-                results[job.id] = future.result()
-                row = results[job.id]["row"]
-                _log(
-                    s,
-                    f"[reproduce] {i}/{len(order)} {job.id}: SSE {row['sse']:.6g}, "
-                    f"{'stable' if row['stable'] else 'NOT stable'} ({time.perf_counter() - t0:.1f} s)",
-                )
+        return [results[j.id] for j in job_list]
+    futures = {pool.submit(run_job, job): job for job in order}
+    for i, future in enumerate(as_completed(futures), 1):
+        job = futures[future]
+        results[job.id] = future.result()
+        row = results[job.id]["row"]
+        _log(
+            s,
+            f"[reproduce] {i}/{len(order)} {job.id}: SSE {row['sse']:.6g}, "
+            f"{'stable' if row['stable'] else 'NOT stable'} ({time.perf_counter() - t0:.1f} s)",
+        )
     return [results[j.id] for j in job_list]
 
 
 def reproduce(s: Settings | None = None) -> dict:
-    """Runs everything and writes the report under s.out; returns the timing figures."""
+    """Runs everything and writes the report under s.out; returns the timing figures.
+
+    With more than one worker, paper 2's study is the pool's first task: it runs beside paper 1's
+    jobs and report (it needs neither), and its summary is appended to report.md when both are done.
+    """
     from .bench import benchmark
     from .report import write_report
 
@@ -280,32 +283,52 @@ def reproduce(s: Settings | None = None) -> dict:
     bench = benchmark(reps=s.bench_reps, horizon=2.0, h=s.h, restore_reps=max(10, 10 * s.bench_reps))
     job_list = jobs(s)
     _log(s, f"[reproduce] {len(job_list)} jobs on {s.workers} processes, {s.maxfev} evaluations per tuning")
-    results = run_jobs(job_list, s.workers, s)
-    t_jobs = time.perf_counter() - t0
-    timing = {
-        "benchmark": bench,
-        "jobs_wall_s": t_jobs,
-        "workers": s.workers,
-        "cpu_count": os.cpu_count(),
-        "maxfev": s.maxfev,
-    }
-    write_report(s, results, timing, t0)
-    if s.sliding_study != "off":
-        _log(s, "[reproduce] paper 2: the sliding-mode study")
-        _append_sliding_study(s)
+    pool = None
+    if s.workers > 1:
+        pool = ProcessPoolExecutor(max_workers=s.workers, mp_context=multiprocessing.get_context("spawn"))
+    try:
+        sliding = None
+        if pool is not None and s.sliding_study != "off":
+            _log(s, "[reproduce] paper 2: the sliding-mode study, beside paper 1")
+            sliding = pool.submit(sliding_study, s.out, s.sliding_study == "quick")
+        results = run_jobs(job_list, s.workers, s, pool)
+        t_jobs = time.perf_counter() - t0
+        timing = {
+            "benchmark": bench,
+            "jobs_wall_s": t_jobs,
+            "workers": s.workers,
+            "cpu_count": os.cpu_count(),
+            "maxfev": s.maxfev,
+        }
+        write_report(s, results, timing, t0)
+        if s.sliding_study != "off":
+            if sliding is None:
+                _log(s, "[reproduce] paper 2: the sliding-mode study")
+                findings = sliding_study(s.out, s.sliding_study == "quick")
+            else:
+                findings = sliding.result()
+            _append_sliding_study(s, findings)
+    finally:
+        if pool is not None:
+            pool.shutdown(cancel_futures=True)
     timing["total_wall_s"] = time.perf_counter() - t0
     _log(s, f"[reproduce] done in {timing['total_wall_s']:.1f} s; report in {s.out}/report.md")
     return timing
 
 
-def _append_sliding_study(s: Settings) -> None:
-    """Runs paper 2's study into <out>/sliding_study and points report.md at it."""
+def sliding_study(out: str, quick: bool) -> dict:
+    """Paper 2's study (paper2/) into <out>/sliding_study; its findings."""
     from pathlib import Path
 
     from .paper2 import run
 
-    study = run(Path(s.out) / "sliding_study", quick=s.sliding_study == "quick")
-    f = study["findings"]
+    return run(Path(out) / "sliding_study", quick=quick)["findings"]
+
+
+def _append_sliding_study(s: Settings, f: dict) -> None:
+    """Points report.md at paper 2's study (in <out>/sliding_study), with its findings ``f``."""
+    from pathlib import Path
+
     optional = "optional" if f["fast_mode_damping_optional"] else "**not** optional"
     lines = [
         "",
