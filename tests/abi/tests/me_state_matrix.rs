@@ -16,8 +16,8 @@
 //!    unknowns in fmi2GetDirectionalDerivative, NULL component.
 //!
 //! Disagreements between the standard's text and the framework are listed in
-//! [`disagreements`]; the main test requires exactly those, and `strictly_the_standard`
-//! (ignored) fails on them.
+//! [`disagreements`]; the main test requires exactly those: any other failing cell fails it,
+//! and so does a listed disagreement that no longer fails (the list cannot go stale).
 
 #![allow(non_upper_case_globals)]
 
@@ -337,8 +337,8 @@ const ARGUMENT_AXES: [Axis; 7] = [
 const ME: Interface = Interface::ModelExchange;
 
 /// Where the framework does not do what the text of FMI 2.0.4 §3.2.3 says: the cell labels of
-/// a model, and why. Reported, not hidden: the main test requires exactly these,
-/// `strictly_the_standard` fails on them.
+/// a model, and why. Reported, not hidden: the main test requires exactly these, and prints
+/// each one.
 fn disagreements(roles: &Roles) -> Vec<(String, &'static str)> {
     vec![(format!("fmi2SetReal(input {} = 0.01) in Instantiated", roles.input.name), INPUT_BEFORE_INITIALIZATION)]
 }
@@ -404,13 +404,4 @@ fn every_function_in_every_model_exchange_state_and_every_argument_misuse() {
         );
         eprintln!("disagreement with FMI 2.0.4 §3.2.3: {m}: {l}: {why}");
     }
-}
-
-/// Fails while the framework disagrees with the standard's text anywhere ([`disagreements`]).
-#[test]
-#[ignore = "the framework disagrees with FMI 2.0.4 §3.2.3 in the cells of DISAGREEMENTS (reported, not fixed here)"]
-fn strictly_the_standard() {
-    let (total, failures, _) = matrix();
-    let all: Vec<String> = failures.iter().map(|(m, l, p)| format!("{m}: {l}: {p}")).collect();
-    assert!(all.is_empty(), "{} of {total} cells disagree with the standard:\n{}", all.len(), all.join("\n"));
 }

@@ -522,22 +522,22 @@ fn check_n_values(layout: &Layout, size: usize, vrs: &[u32], expanded: usize, n_
     ))
 }
 
-type Getter<T> = unsafe extern "C" fn(fmi3Instance, *const fmi3ValueReference, usize, *mut T, usize) -> fmi3Status;
-type Setter<T> = unsafe extern "C" fn(fmi3Instance, *const fmi3ValueReference, usize, *const T, usize) -> fmi3Status;
+/// An edition's getter (`P` = `*mut T`) or setter (`P` = `*const T`): the two differ only there.
+type Access<P> = unsafe extern "C" fn(fmi3Instance, *const fmi3ValueReference, usize, P, usize) -> fmi3Status;
 
-/// A getter with the value references expanded.
+/// A getter or setter with the value references expanded.
 ///
 /// # Safety
 /// As [`with`]; `vr` holds `n` and `value` `n_values` values.
 #[allow(clippy::too_many_arguments)]
-unsafe fn get<T>(
+unsafe fn access<P>(
     family: &'static Family,
     c: fmi3Instance,
     function: &'static str,
-    getter: fn(&Functions) -> Getter<T>,
+    pick: fn(&Functions) -> Access<P>,
     vr: *const fmi3ValueReference,
     n: usize,
-    value: *mut T,
+    value: P,
     n_values: usize,
 ) -> fmi3Status {
     // SAFETY: forwarded precondition; `slice` checks the array.
@@ -547,35 +547,7 @@ unsafe fn get<T>(
             let vrs = slice(vr, n, "valueReferences")?;
             let expanded = layout.expand(s.size, vrs)?;
             check_n_values(layout, s.size, vrs, expanded.len(), n_values)?;
-            let f = getter(&h.edition(s.size).functions);
-            Ok(f(s.inner(), expanded.as_ptr(), expanded.len(), value, n_values))
-        })
-    }
-}
-
-/// A setter with the value references expanded.
-///
-/// # Safety
-/// As [`with`]; `vr` holds `n` and `value` `n_values` values.
-#[allow(clippy::too_many_arguments)]
-unsafe fn set<T>(
-    family: &'static Family,
-    c: fmi3Instance,
-    function: &'static str,
-    setter: fn(&Functions) -> Setter<T>,
-    vr: *const fmi3ValueReference,
-    n: usize,
-    value: *const T,
-    n_values: usize,
-) -> fmi3Status {
-    // SAFETY: forwarded precondition; `slice` checks the array.
-    unsafe {
-        with(family, c, function, |h, s, layout| {
-            not_configuring(s)?;
-            let vrs = slice(vr, n, "valueReferences")?;
-            let expanded = layout.expand(s.size, vrs)?;
-            check_n_values(layout, s.size, vrs, expanded.len(), n_values)?;
-            let f = setter(&h.edition(s.size).functions);
+            let f = pick(&h.edition(s.size).functions);
             Ok(f(s.inner(), expanded.as_ptr(), expanded.len(), value, n_values))
         })
     }
@@ -592,7 +564,7 @@ pub unsafe fn get_float64(
     n_values: usize,
 ) -> fmi3Status {
     // SAFETY: forwarded precondition.
-    unsafe { get(family, c, "fmi3GetFloat64", |f| f.fmi3GetFloat64, vr, n, value, n_values) }
+    unsafe { access(family, c, "fmi3GetFloat64", |f| f.fmi3GetFloat64, vr, n, value, n_values) }
 }
 
 /// # Safety
@@ -606,7 +578,7 @@ pub unsafe fn set_float64(
     n_values: usize,
 ) -> fmi3Status {
     // SAFETY: forwarded precondition.
-    unsafe { set(family, c, "fmi3SetFloat64", |f| f.fmi3SetFloat64, vr, n, value, n_values) }
+    unsafe { access(family, c, "fmi3SetFloat64", |f| f.fmi3SetFloat64, vr, n, value, n_values) }
 }
 
 /// # Safety
@@ -620,7 +592,7 @@ pub unsafe fn get_int64(
     n_values: usize,
 ) -> fmi3Status {
     // SAFETY: forwarded precondition.
-    unsafe { get(family, c, "fmi3GetInt64", |f| f.fmi3GetInt64, vr, n, value, n_values) }
+    unsafe { access(family, c, "fmi3GetInt64", |f| f.fmi3GetInt64, vr, n, value, n_values) }
 }
 
 /// # Safety
@@ -634,7 +606,7 @@ pub unsafe fn set_int64(
     n_values: usize,
 ) -> fmi3Status {
     // SAFETY: forwarded precondition.
-    unsafe { set(family, c, "fmi3SetInt64", |f| f.fmi3SetInt64, vr, n, value, n_values) }
+    unsafe { access(family, c, "fmi3SetInt64", |f| f.fmi3SetInt64, vr, n, value, n_values) }
 }
 
 /// The only UInt64 variable is the structural parameter.
