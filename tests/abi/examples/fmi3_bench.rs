@@ -1,11 +1,12 @@
 //! Cost of the FMI 3.0 calls beside the FMI 2.0 ones, through the C ABI of the same library.
 //!
-//! `cargo run --release -p abi-tests --example fmi3_bench` (loads target/release libraries;
-//! build them first with scripts/build-fmus.sh or `cargo build --release`). Also the cost of a
-//! family's forwarding (FlexibleJointArmN against FlexibleJointArm3, which it runs inside).
+//! `cargo run --release -p abi-tests --example fmi3_bench`: the libraries of `$FMU_LIB_DIR` if
+//! set, else target/release, brought up to date by cargo first (as the ABI tests and the `bench`
+//! example find them). Also the cost of a family's forwarding (FlexibleJointArmN against
+//! FlexibleJointArm3, which it runs inside).
 
 use abi_tests::fmi3::{Fmu3, Instance, OK};
-use abi_tests::prelude::{workspace_root, Fmu};
+use abi_tests::prelude::Fmu;
 use abi_tests::timing::median_ns;
 
 fn running(fmu: &Fmu3) -> Instance<'_> {
@@ -147,9 +148,8 @@ fn family_overhead() {
 }
 
 fn main() {
-    if std::env::var_os("FMU_LIB_DIR").is_none() {
-        std::env::set_var("FMU_LIB_DIR", workspace_root().join("target/release"));
-    }
+    let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
+    println!("load average {}", load.split_whitespace().take(3).collect::<Vec<_>>().join(" "));
     for h in [1e-4, 1e-3, 1e-2] {
         plant_step(h);
     }
