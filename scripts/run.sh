@@ -3,7 +3,7 @@
 # reproduce the papers through the FMUs (paper 1: co-simulation, Nelder-Mead tuning, stability
 # verdicts; paper 2: the sliding-mode study), writing results/report.md, summary.json, figures
 # and trajectory CSVs; then the robust study over plant uncertainty (results/robust/, see ROBUST
-# below). About two and a half minutes on 2 cores.
+# below). About a minute on 2 cores once the FMUs are built.
 #
 # Arguments go to `python -m flexjoint reproduce`, e.g.
 #   scripts/run.sh --quick            # reduced run (seconds), also FLEXJOINT_QUICK=1
@@ -33,8 +33,8 @@ case " $* " in
 esac
 # The robust study over plant uncertainty (python -m flexjoint robust run, on a Dask LocalCluster)
 # follows the reproduction, into <out>/robust/, with the reproduction's tuned gains as one of its
-# starts. ROBUST chooses its size: reduced (default: 257 plants and the certifier, about a minute
-# and a half), full (4097 plants), quick (default with --quick or FLEXJOINT_QUICK=1) or off.
+# starts. ROBUST chooses its size: reduced (default: 257 plants and the certifier, about 45 s),
+# full (4097 plants), quick (default with --quick or FLEXJOINT_QUICK=1) or off.
 robust="${ROBUST:-}"
 if [ -z "$robust" ]; then
     robust=reduced
