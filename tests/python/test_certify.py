@@ -385,3 +385,21 @@ def test_cells_across_the_sliding_layer_s_edge_bound_both_sides(default_set):
             sides.add(v["e_eq"] > edge)
             assert v["rho"] <= bound, (lo, hi, x)
     assert sides == {False, True}, "plants on both sides were checked"
+
+
+def test_the_kept_centre_loop_is_the_one_asked_for_and_a_copy(default_set):
+    """LoopFamily.loop keeps its last point's matrix (each cell's centre is asked for twice): a
+    repeated point gives the same matrix, a changed one its own, and changing a matrix it
+    returned changes nothing it returns later."""
+    from flexjoint.paper import PPI
+
+    family = LoopFamily.of_study(PPI, ROBUST_PPI, default_set)
+    x, y = family.low + 0.25 * (family.high - family.low), family.low + 0.75 * (family.high - family.low)
+    first, _ = family.loop(x)
+    fresh, _ = LoopFamily.of_study(PPI, ROBUST_PPI, default_set).loop(x)
+    first[0, 0] += 1.0
+    again, _ = family.loop(x)
+    assert np.array_equal(again, fresh)
+    other, _ = family.loop(y)
+    assert not np.array_equal(other, fresh)
+    assert np.array_equal(other, LoopFamily.of_study(PPI, ROBUST_PPI, default_set).loop(y)[0])

@@ -23,6 +23,7 @@ volume is reported).
 
 from __future__ import annotations
 
+import functools
 import itertools
 import math
 import time
@@ -69,7 +70,41 @@ def perron_upper(n_mat: np.ndarray) -> float:
     return ratio * (1.0 + _gamma(n + 2))
 
 
-def spectral_radius_bound(mc: np.ndarray, dm: np.ndarray, directions=()) -> float:
+@dataclass(frozen=True)
+class Eigenbasis:
+    """What ``spectral_radius_bound`` needs of mc alone: V, W = fl(V⁻¹), |W|, |V|, |mc|, the
+    rounding unit g, q = ||(I − W V)||_∞ bounded, and W mc V (see there); one per matrix, however
+    many bounds are taken about it."""
+
+    v: np.ndarray
+    w: np.ndarray
+    aw: np.ndarray
+    av: np.ndarray
+    amc: np.ndarray
+    g: float
+    q: float
+    centre: np.ndarray
+
+
+def eigenbasis(mc: np.ndarray) -> Eigenbasis | None:
+    """mc's basis for ``spectral_radius_bound``, or None where its eigenvectors are too
+    ill-conditioned to give a bound."""
+    n = mc.shape[0]
+    try:
+        _, v = np.linalg.eig(mc)
+        w = np.linalg.inv(v)
+    except np.linalg.LinAlgError:
+        return None
+    aw, av, amc = np.abs(w), np.abs(v), np.abs(mc)
+    g = _gamma(8 * n + 8)
+    e = np.abs(w @ v - np.eye(n)) + g * (aw @ av)
+    q = float(np.max(e.sum(axis=1))) * (1.0 + g)
+    if not q < 0.5:
+        return None
+    return Eigenbasis(v, w, aw, av, amc, g, q, w @ mc @ v)
+
+
+def spectral_radius_bound(mc: np.ndarray, dm: np.ndarray, directions=(), basis: Eigenbasis | None = None) -> float:
     """An upper bound of ρ(M) for every real M = mc + Σ_k t_k J_k + R with t_k ∈ [−1, 1] and
     |R| ≤ dm entrywise (``directions`` the J_k; none: the box |M − mc| ≤ dm); math.inf if the
     eigenvectors of mc are too ill-conditioned to give one.
@@ -81,20 +116,15 @@ def spectral_radius_bound(mc: np.ndarray, dm: np.ndarray, directions=()) -> floa
     vertex); (I − X)⁻¹ ≤ I + q/(1 − q)·𝟙𝟙ᵀ for X ≥ 0 with q = ||X||_∞ < 1. The Perron root is
     monotone in the entries of a non-negative matrix, and ρ(M) ≤ ρ(|V⁻¹ M V|). Every floating-point
     product is bounded by the standard |fl(AB) − AB| ≤ γ_k |A||B| (a generous k for complex
-    arithmetic). The directions keep what an entrywise box loses: how the entries move together."""
+    arithmetic). The directions keep what an entrywise box loses: how the entries move together.
+
+    With ``basis`` (mc's ``eigenbasis``, taken once for several bounds about the same mc) the
+    decomposition is not repeated."""
     n = mc.shape[0]
-    try:
-        _, v = np.linalg.eig(mc)
-        w = np.linalg.inv(v)
-    except np.linalg.LinAlgError:
+    basis = basis if basis is not None else eigenbasis(mc)
+    if basis is None:
         return math.inf
-    aw, av, amc = np.abs(w), np.abs(v), np.abs(mc)
-    g = _gamma(8 * n + 8)
-    e = np.abs(w @ v - np.eye(n)) + g * (aw @ av)
-    q = float(np.max(e.sum(axis=1))) * (1.0 + g)
-    if not q < 0.5:
-        return math.inf
-    centre = w @ mc @ v
+    v, w, aw, av, amc, g, q, centre = (basis.v, basis.w, basis.aw, basis.av, basis.amc, basis.g, basis.q, basis.centre)
     if len(directions):
         js = np.asarray(directions, dtype=float)
         k = js.shape[0]
@@ -190,8 +220,12 @@ class Enclosure:
     spread: tuple | None = None
     others: tuple = ()  # the enclosures of the cell's other pieces (where the law jumps), if any
 
+    @functools.cached_property
+    def basis(self) -> Eigenbasis | None:
+        return eigenbasis(self.mc)
+
     def bound(self) -> float:
-        own = spectral_radius_bound(self.mc, self.dm, self.directions)
+        own = spectral_radius_bound(self.mc, self.dm, self.directions, self.basis)
         return max([own, *(o.bound() for o in self.others)])
 
 
@@ -211,6 +245,7 @@ class LoopFamily:
         self.high = np.array([p.high for p in uset.parameters], dtype=float)
         self.integrator = linear.has_integrator(controller, self.gains)
         self.why_not = self._monotone_equilibrium()
+        self._last_loop: tuple | None = None
 
     @classmethod
     def of_study(cls, controller: str, gains: dict, uset) -> LoopFamily:
@@ -221,9 +256,15 @@ class LoopFamily:
         return self.uset.plant_parameters(dict(zip(self.names, (float(v) for v in x), strict=True)))
 
     def loop(self, x) -> tuple[np.ndarray | None, float | None]:
-        """(the study's sampled loop matrix, e*) at the plant with these uncertain values."""
-        _, m, e_star = linear.matrices(self.controller, self.gains, self.plant(x), self.theta_eq, self.h, self.vf)
-        return m, e_star
+        """(the study's sampled loop matrix, e*) at the plant with these uncertain values. The last
+        point's is kept: the branch and bound asks for each cell's centre twice (ρ, then the
+        enclosure), and it costs an FMU Jacobian and an exponential."""
+        key = tuple(float(v) for v in x)
+        if self._last_loop is None or self._last_loop[0] != key:
+            _, m, e_star = linear.matrices(self.controller, self.gains, self.plant(x), self.theta_eq, self.h, self.vf)
+            self._last_loop = (key, m, e_star)
+        _, m, e_star = self._last_loop
+        return (None if m is None else m.copy()), e_star
 
     def rho(self, x) -> float:
         m, _ = self.loop(x)
@@ -581,7 +622,7 @@ def _split_axis(family, cell: Cell, enclosure: Enclosure) -> int:
             continue
         if enclosure.spread is not None:
             s_k = enclosure.spread[k]
-            b = math.inf if s_k is None else spectral_radius_bound(enclosure.mc, s_k)
+            b = math.inf if s_k is None else spectral_radius_bound(enclosure.mc, s_k, basis=enclosure.basis)
         else:
             lo, hi = centre.copy(), centre.copy()
             lo[k], hi[k] = cell.low[k], cell.high[k]
