@@ -19,6 +19,7 @@ evaluations and runs none if one misses the margin: it returns by how much (``vi
 from __future__ import annotations
 
 import atexit
+import functools
 import hashlib
 import inspect
 import math
@@ -88,8 +89,10 @@ class FmuBundle:
         native = library.read_bytes() if library is not None else b""
         return cls(plant.name, plant.read_bytes(), controller.name, controller.read_bytes(), engine, native)
 
-    @property
+    @functools.cached_property
     def digest(self) -> str:
+        """The bundle's identity (a hash of the three files), computed once: every batch asks for
+        it, and hashing the 0.7 MB took about a millisecond each time."""
         h = hashlib.sha256(self.plant)
         h.update(self.controller)
         h.update(self.native)
