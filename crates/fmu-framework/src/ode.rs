@@ -37,14 +37,6 @@ pub trait Ode<const N: usize>: Model {
     fn set_state(&mut self, x: [f64; N]);
     /// dx/dt at time `t` and state `x`, with the model's current inputs and parameters.
     fn derivatives(&self, t: f64, x: &[f64; N]) -> [f64; N];
-    /// The right-hand side DOP853 integrates over one Co-Simulation step that starts at state
-    /// `start`: [`Ode::derivatives`] (the default), or the same function to rounding with what
-    /// every stage of the step shares prepared once (the single link's sin θ_l near its value at
-    /// the start).
-    fn step_derivatives(&self, start: &[f64; N]) -> impl Fn(f64, &[f64; N]) -> [f64; N] + '_ {
-        let _ = start;
-        move |t, x| self.derivatives(t, x)
-    }
     /// The exact directional derivative of `derivatives` at (t, x): ∂f/∂(x, u, p) · seed, over
     /// the states, the Real inputs and the tunable Real parameters (analytic, no finite
     /// differences).
@@ -117,7 +109,7 @@ pub fn step<M: Ode<N>, const N: usize>(model: &mut M, t: f64, h: f64, cache: &mu
     }
     let mut x = model.state();
     let mut solver = *model.solver();
-    solver.advance(model.step_derivatives(&x), t, &mut x, h)?;
+    solver.advance(|t, x| model.derivatives(t, x), t, &mut x, h)?;
     model.set_state(x);
     *model.solver_mut() = solver;
     Ok(())

@@ -5,8 +5,6 @@
 //! J_m ω_m' = τ_m − K(θ_m − θ_l) − C(ω_m − ω_l)
 //! ```
 
-use crate::trig::SinNear;
-
 /// Physical parameters (SI units).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Params {
@@ -36,18 +34,8 @@ impl Params {
 
     /// dx/dt for motor torque `tau_m` and load torque `tau_l`.
     pub fn derivatives(&self, x: &[f64; 4], tau_m: f64, tau_l: f64) -> [f64; 4] {
-        self.derivatives_with(x, tau_m, tau_l, libm::sin)
-    }
-
-    /// [`Params::derivatives`] with sin θ_l from `near` (anchored at θ_l of the step's start):
-    /// the right-hand side of one Co-Simulation step's stages.
-    pub fn derivatives_near(&self, x: &[f64; 4], tau_m: f64, tau_l: f64, near: &SinNear) -> [f64; 4] {
-        self.derivatives_with(x, tau_m, tau_l, |theta| near.sin(theta))
-    }
-
-    fn derivatives_with(&self, x: &[f64; 4], tau_m: f64, tau_l: f64, sin: impl Fn(f64) -> f64) -> [f64; 4] {
         let tau_s = self.shaft_torque(x);
-        let gravity = if self.m_link == 0.0 { 0.0 } else { self.gravity_torque() * sin(x[0]) };
+        let gravity = if self.m_link == 0.0 { 0.0 } else { self.gravity_torque() * libm::sin(x[0]) };
         [x[1], (tau_s - gravity - tau_l) / self.j_l, x[3], (tau_m - tau_s) / self.j_m]
     }
 

@@ -10,7 +10,6 @@
 use fmu_framework::ode::{self, Affine, Ode, Seed, Solver};
 
 pub use physics::single_link::Params;
-use physics::trig::SinNear;
 
 use crate::variables::vr;
 use fmu_framework::{Experiment, Model, ModelError};
@@ -77,13 +76,6 @@ impl Ode<4> for Plant {
 
     fn derivatives(&self, _t: f64, x: &[f64; 4]) -> [f64; 4] {
         self.p.derivatives(x, self.tau_m, self.tau_l)
-    }
-
-    /// sin θ_l near the step's start for every stage (physics::trig): libm's sin was some 40 %
-    /// of a step with gravity.
-    fn step_derivatives(&self, start: &[f64; 4]) -> impl Fn(f64, &[f64; 4]) -> [f64; 4] + '_ {
-        let near = SinNear::new(start[0]);
-        move |_t, x| self.p.derivatives_near(x, self.tau_m, self.tau_l, &near)
     }
 
     /// J_f · seed, with the seed's components along τ_m, τ_l, C and m_link.
