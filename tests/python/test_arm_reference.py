@@ -223,33 +223,32 @@ def relative_error(got, expected) -> float:
     return float(np.max(np.abs(got - expected) / np.maximum(1.0, np.abs(expected))))
 
 
-def test_derivatives_match_the_symbolic_reference(arm, report):
-    instance, n = arm
-    f, _ = reference(n)
+def compare_at_points(instance, n: int, what: str, tol: float) -> tuple[float, float]:
+    """The instance's `what` ("derivatives" or "jacobian": d(derivatives)/d(states, tau_m)) at
+    every point of points(n) against the sympy reference, each within `tol` relative; the worst
+    relative error and the largest reference entry."""
+    f, jac = reference(n)
+    expected_of, got_of = (f, instance.state_derivative) if what == "derivatives" else (jac, instance.jacobian)
     p = list(parameters(n).values())
     worst, largest = 0.0, 0.0
     for x, tau in points(n):
         instance.set_point(x, tau)
-        got = instance.state_derivative()
-        expected = f(x, tau, p)
+        got, expected = got_of(), expected_of(x, tau, p)
         err = relative_error(got, expected)
-        assert err <= DERIVATIVE_TOL, (x.tolist(), tau.tolist(), got.tolist(), expected.tolist())
+        assert err <= tol, (what, x.tolist(), tau.tolist(), float(np.abs(got - expected).max()))
         worst, largest = max(worst, err), max(largest, float(np.max(np.abs(expected))))
+    return worst, largest
+
+
+def test_derivatives_match_the_symbolic_reference(arm, report):
+    instance, n = arm
+    worst, largest = compare_at_points(instance, n, "derivatives", DERIVATIVE_TOL)
     report(f"fmi2GetDerivatives vs sympy: worst {worst:.1e} relative at {N_POINTS} points (|der| up to {largest:.0f})")
 
 
 def test_directional_derivatives_match_the_symbolic_jacobian(arm, report):
     instance, n = arm
-    _, jac = reference(n)
-    p = list(parameters(n).values())
-    worst, largest = 0.0, 0.0
-    for x, tau in points(n):
-        instance.set_point(x, tau)
-        got = instance.jacobian()
-        expected = jac(x, tau, p)
-        err = relative_error(got, expected)
-        assert err <= JACOBIAN_TOL, (x.tolist(), tau.tolist(), np.abs(got - expected).max())
-        worst, largest = max(worst, err), max(largest, float(np.max(np.abs(expected))))
+    worst, largest = compare_at_points(instance, n, "jacobian", JACOBIAN_TOL)
     report(
         f"fmi2GetDirectionalDerivative vs sympy jacobian: worst {worst:.1e} relative at {N_POINTS} points "
         f"(entries up to {largest:.0f})"
@@ -333,18 +332,8 @@ def family(request, tmp_path_factory):
 
 def test_the_family_at_other_sizes_has_the_symbolic_derivatives(family, report):
     instance, n = family
-    f, jac = reference(n)
-    p = list(parameters(n).values())
-    worst_f, worst_jac = 0.0, 0.0
-    for x, tau in points(n):
-        instance.set_point(x, tau)
-        got, expected = instance.state_derivative(), f(x, tau, p)
-        err = relative_error(got, expected)
-        assert err <= DERIVATIVE_TOL, (x.tolist(), tau.tolist(), got.tolist(), expected.tolist())
-        got_jac, expected_jac = instance.jacobian(), jac(x, tau, p)
-        err_jac = relative_error(got_jac, expected_jac)
-        assert err_jac <= JACOBIAN_TOL, (x.tolist(), tau.tolist(), np.abs(got_jac - expected_jac).max())
-        worst_f, worst_jac = max(worst_f, err), max(worst_jac, err_jac)
+    worst_f, _ = compare_at_points(instance, n, "derivatives", DERIVATIVE_TOL)
+    worst_jac, _ = compare_at_points(instance, n, "jacobian", JACOBIAN_TOL)
     report(
         f"{FAMILY} at n = {n} vs sympy: derivatives worst {worst_f:.1e}, directional derivatives worst "
         f"{worst_jac:.1e} relative at {N_POINTS} points"
