@@ -5,10 +5,9 @@
 //! One model serves every n. Its variable table is built by a loop over the joints, once per n,
 //! with the scalar names FlexibleJointArm2 uses (q1, q2, …, tau_m1, …, Kj1, …, q1_start, …), so
 //! an edition at a fixed n is an FMI 2.0 (and 3.0) FMU that any importer reads. An FMU crate
-//! exports one n, and that is its whole code (an illustration, not a doctest: each line is the
-//! source of a cdylib crate, built and tested as such):
+//! exports one n, and that is its whole code:
 //!
-//! ```text
+//! ```ignore
 //! fmu_framework::export_fmu!(arm_n::plant::Arm<3>, ode = 12);          // fmus/arm3
 //! fmu_framework::export_fmu!(arm_n::controller::ArmController<3>);      // fmus/arm3-controller
 //! ```
